@@ -533,7 +533,7 @@ class Parser {
             item.args = ParseArgs(item.name);
             if (panic_) return item;
             if (Check(K::LeftBrace)) {
-                item.block = ParseGroup();
+                item.block = ParseGroup(item.name == "pack" || item.name == "alongEdges");
                 return item;
             }
         }
@@ -541,14 +541,16 @@ class Parser {
         return item;
     }
 
-    std::unique_ptr<PartGroup> ParseGroup() {
+    // `pack(x){ A | B(2) | ~Filler }`: parts are successors, a leading `~`
+    // marking a filler; every other block has `size : successor` parts.
+    std::unique_ptr<PartGroup> ParseGroup(bool packParts = false) {
         auto g = std::make_unique<PartGroup>();
         g->loc = Cur().loc;
         DepthGuard guard(*this);
         if (guard.TooDeep()) return g;
         Advance();  // '{'
         while (!panic_) {
-            g->parts.push_back(ParsePart());
+            g->parts.push_back(packParts ? ParsePackPart() : ParsePart());
             if (panic_) break;
             if (Match(K::Pipe)) continue;
             if (Match(K::RightBrace)) {
@@ -558,6 +560,18 @@ class Parser {
             Expected("'|' or '}' to close the block opened at " + Where(g->loc));
         }
         return g;
+    }
+
+    Part ParsePackPart() {
+        Part p;
+        p.loc = Cur().loc;
+        if (Match(K::Tilde)) p.prefix = SizePrefix::Floating;
+        if (!Check(K::Identifier)) {
+            Expected("a part of the pack (a shape name, '~' before a filler)");
+            return p;
+        }
+        p.body = ParseSuccessor(false);
+        return p;
     }
 
     Part ParsePart() {

@@ -444,6 +444,10 @@ class Printer {
             }
             if (p.prefix == SizePrefix::Relative) Word("'", partLevel);
             if (p.prefix == SizePrefix::Floating) Word("~", partLevel);
+            if (!p.key) {  // a pack part: a successor alone
+                PrintSuccessor(*p.body, partLevel);
+                continue;
+            }
             PrintExpr(*p.key, partLevel, 0);
             Word(p.op == PartOp::Colon ? ":" : p.op == PartOp::Equals ? " =" : " =:", partLevel);
             BranchBody(*p.body, partLevel);

@@ -54,6 +54,21 @@ TEST(Printer, CorpusRoundTrips) {
     for (const auto &file : files) ExpectRoundTrip(ReadText(file), file.filename().string());
 }
 
+// Every rule file the project ships (rules/, tests/golden/) round-trips too,
+// the house layout's pack(…){ A | ~F } blocks included.
+TEST(Printer, ShippedRuleFilesRoundTrip) {
+    int files = 0;
+    for (const char *dir : {"rules", "tests/golden"}) {
+        std::filesystem::path root = std::filesystem::path(CONIECTURA_SOURCE_DIR) / dir;
+        for (const auto &entry : std::filesystem::recursive_directory_iterator(root)) {
+            if (entry.path().extension() != ".cga") continue;
+            ExpectRoundTrip(ReadText(entry.path()), entry.path().string());
+            ++files;
+        }
+    }
+    EXPECT_GE(files, 20);
+}
+
 TEST(Printer, CorpusIsNotTrivial) {
     // Guard against a round trip that passes because both sides lost content.
     for (const auto &file : CorpusFiles()) {
