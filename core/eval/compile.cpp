@@ -64,6 +64,9 @@ class Compiler {
                            CItem &item, CSplitNode &out);
     void CompileComp(const lang::PartGroup &g, int32_t unit, const Scope &scope, CItem &item);
     int32_t Symbol(const std::string &name);
+    int32_t LoadAsset(const Expr &path, int32_t u, const char *op);
+    void CompilePackParts(const lang::PartGroup &g, int32_t u, const Scope &scope, CItem &item,
+                          bool isPack);
     int32_t AddSite(const FileLoc &loc, bool isCase, std::vector<double> probabilities,
                     std::vector<std::string> labels, const std::string &owner);
     std::string Keyword(const Expr &e) const;
@@ -596,6 +599,9 @@ std::optional<Program> Compiler::Run(const lang::Module &main) {
         program_.attrs[slot].init = std::move(ref);
     }
     if (program_.startRule.empty()) program_.startRule = firstRule_;
+    program_.wallSymbol = Symbol("Wall");
+    program_.doorSymbol = Symbol("StreetDoor");
+    program_.windowSymbol = Symbol("Window");
     if (sink_.HasErrors()) return std::nullopt;
     return std::move(program_);
 }
@@ -682,30 +688,8 @@ void Compiler::CompileOp(const SuccessorItem &item, const OpSignature &sig, int3
         out.iarg = n == 1 ? keyword(0, {"x", "y", "z"}, "an axis") : -1;
         return;
     case OpId::Insert: {
-        const Expr &a = *item.args[0];
         if (n == 2) out.iarg = keyword(1, {"yUp", "zUp"}, "an up axis");
-        if (a.kind != Expr::Kind::String) {
-            sink_.Error(a.loc, "i(): the asset path must be a string literal");
-            return;
-        }
-        std::string error;
-        std::string resolved = ResolveAssetPath(a.text, units_[u].dir.string(),
-                                                options_.assetRoots, error);
-        if (!error.empty()) {
-            sink_.Error(a.loc, error);
-            return;
-        }
-        auto it = assetIds_.find(resolved);
-        if (it == assetIds_.end()) {
-            std::shared_ptr<const Asset> asset = LoadObjAsset(resolved, a.text, error);
-            if (!asset) {
-                sink_.Error(a.loc, error);
-                return;
-            }
-            it = assetIds_.emplace(resolved, static_cast<int32_t>(program_.assets.size())).first;
-            program_.assets.push_back(std::move(asset));
-        }
-        out.asset = it->second;
+        out.asset = LoadAsset(*item.args[0], u, "i()");
         return;
     }
     case OpId::Set: {
@@ -744,11 +728,116 @@ void Compiler::CompileOp(const SuccessorItem &item, const OpSignature &sig, int3
         plain(0);
         return;
     }
+    case OpId::Pack: {
+        out.iarg = keyword(0, {"x", "y", "z"}, "a pack axis");
+        for (int i = 1; i < n; ++i) {
+            std::string k = Keyword(*item.args[i]);
+            if (k == "shuffle" || k == "ordered") {
+                out.iarg3 = k == "ordered";
+            } else {
+                out.iarg2 = keyword(i, {"stretch", "start", "center", "end"},
+                                    "an alignment or an order (shuffle, ordered)");
+            }
+        }
+        CompilePackParts(*item.block, u, scope, out, true);
+        for (const char *key : {"house.rooms", "house.unmetConnections", "house.unreachableRooms"}) {
+            if (std::find(program_.reportKeys.begin(), program_.reportKeys.end(), key) ==
+                program_.reportKeys.end()) {
+                program_.reportKeys.push_back(key);
+            }
+        }
+        return;
+    }
+    case OpId::AlongEdges:
+        plain(0);
+        CompilePackParts(*item.block, u, scope, out, false);
+        return;
+    case OpId::Connect: {
+        for (int i = 0; i < 2; ++i) {
+            std::string k = Keyword(*item.args[i]);
+            if (k.empty()) {
+                sink_.Error(item.args[i]->loc, "connect(): expected a shape name or 'street'");
+                return;
+            }
+            int32_t sym = k == "street" && i == 1 ? -1 : Symbol(k);
+            (i == 0 ? out.iarg : out.iarg2) = sym;
+        }
+        if (n == 4) {
+            sink_.Error(item.loc, "connect(): give both the opening's width and height");
+            return;
+        }
+        if (n >= 3) out.iarg3 = keyword(2, {"door", "passage", "curtain"}, "an opening kind");
+        plain(3);
+        return;
+    }
+    case OpId::Window:
+        out.iarg = keyword(0, {"front", "right", "back", "left"}, "a side of the room");
+        for (int i = 1; i < 4; ++i) out.args.push_back(CompileExpr(*item.args[i], u, scope));
+        if (n == 5) out.asset = LoadAsset(*item.args[4], u, "window()");
+        return;
     case OpId::Ignored:
         sink_.Warning(item.loc, std::string(sig.name) + "() is ignored: Coniectura renders "
                                                         "colours, not textures");
         return;
     default: plain(0); return;
+    }
+}
+
+int32_t Compiler::LoadAsset(const Expr &a, int32_t u, const char *op) {
+    if (a.kind != Expr::Kind::String) {
+        sink_.Error(a.loc, std::string(op) + ": the asset path must be a string literal");
+        return -1;
+    }
+    // After the rule file's folder and the given roots, the object database
+    // shipped with Coniectura: i("assets/tuscan_column.obj") from any rule file.
+    std::vector<std::string> roots = options_.assetRoots;
+    roots.push_back(CONIECTURA_SOURCE_DIR);
+    std::string error;
+    std::string resolved = ResolveAssetPath(a.text, units_[u].dir.string(), roots, error);
+    if (!error.empty()) {
+        sink_.Error(a.loc, error);
+        return -1;
+    }
+    auto it = assetIds_.find(resolved);
+    if (it == assetIds_.end()) {
+        std::shared_ptr<const Asset> asset = LoadObjAsset(resolved, a.text, error);
+        if (!asset) {
+            sink_.Error(a.loc, error);
+            return -1;
+        }
+        it = assetIds_.emplace(resolved, static_cast<int32_t>(program_.assets.size())).first;
+        program_.assets.push_back(std::move(asset));
+    }
+    return it->second;
+}
+
+// The parts of pack(…){ A | B | ~F } (fillers allowed) or alongEdges(…){ A }:
+// each part is exactly one shape, so its size can be measured before it is placed.
+void Compiler::CompilePackParts(const lang::PartGroup &g, int32_t u, const Scope &scope,
+                                CItem &item, bool isPack) {
+    if (g.repeat) sink_.Error(g.loc, "pack parts cannot repeat ('*'): write a filler, ~Name");
+    if (!isPack && g.parts.size() != 1) {
+        sink_.Error(g.loc, "alongEdges(){ … } takes exactly one part");
+    }
+    for (const lang::Part &p : g.parts) {
+        CSuccessor body;
+        if (p.body) CompileSuccessor(*p.body, u, scope, body);
+        bool one = body.items.size() == 1 && (body.items[0].kind == CItem::Kind::Rule ||
+                                              body.items[0].kind == CItem::Kind::Leaf);
+        if (!one) {
+            sink_.Error(p.loc, "a part of " + std::string(isPack ? "pack" : "alongEdges") +
+                                   "(){ } is one shape name (with its arguments)");
+            continue;
+        }
+        if (!isPack && p.prefix != lang::SizePrefix::Absolute) {
+            sink_.Error(p.loc, "alongEdges(){ } parts cannot be fillers");
+        }
+        CPackPart part;
+        part.body = static_cast<int32_t>(item.bodies.size());
+        part.filler = p.prefix == lang::SizePrefix::Floating;
+        part.loc = p.loc;
+        item.bodies.push_back(std::move(body));
+        item.pack.push_back(part);
     }
 }
 

@@ -70,7 +70,7 @@ int32_t Run::Choose(const std::vector<double> &thresholds, int32_t site, Shape &
             break;
         }
     }
-    if (opt_.recordChoices) res_.choices.push_back({site, branch});
+    if (opt_.recordChoices && !measuring_) res_.choices.push_back({site, branch});
     return branch;
 }
 
@@ -149,11 +149,11 @@ Value Run::Eval(const CExpr &e, Shape &s, const Frame &f) {
         size_t n = (e.kids.size() - 1) / 2;
         for (size_t i = 0; i < n; ++i) {
             if (AsBool(Eval(e.kids[2 * i], s, f), e.kids[2 * i].loc, "case condition")) {
-                if (opt_.recordChoices) res_.choices.push_back({e.site, static_cast<int32_t>(i)});
+                if (opt_.recordChoices && !measuring_) res_.choices.push_back({e.site, static_cast<int32_t>(i)});
                 return Eval(e.kids[2 * i + 1], s, f);
             }
         }
-        if (opt_.recordChoices) res_.choices.push_back({e.site, static_cast<int32_t>(n)});
+        if (opt_.recordChoices && !measuring_) res_.choices.push_back({e.site, static_cast<int32_t>(n)});
         return Eval(e.kids.back(), s, f);
     }
     default: break;
@@ -401,7 +401,7 @@ void Run::RunItems(const CSuccessor &succ, Shape &cur, const Frame &f, Ctx &ctx,
                     break;
                 }
             }
-            if (opt_.recordChoices) res_.choices.push_back({item.site, static_cast<int32_t>(b)});
+            if (opt_.recordChoices && !measuring_) res_.choices.push_back({item.site, static_cast<int32_t>(b)});
             RunItems(item.bodies[b], cur, f, ctx, spawned, alive);
             break;
         }

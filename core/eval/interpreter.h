@@ -7,6 +7,7 @@
 
 #include "core/base/diagnostics.h"
 #include "core/eval/program.h"
+#include "core/geom/floor_plan.h"
 #include "core/geom/geometry.h"
 #include "core/geom/mesh.h"
 
@@ -77,6 +78,11 @@ struct DeriveResult {
     std::vector<ChoiceRecord> choices;
     std::vector<std::vector<Value>> attrValues;  // per initial shape, by attr slot
     int64_t shapeCount = 0;
+    // Houses laid out by pack(): one floor plan each, with its walls.
+    std::vector<geom::FloorPlan> plans;
+    // What the layout could not honour (connections no order or wall meets,
+    // parts that do not fit): warnings, the sample itself stands.
+    std::vector<base::Diagnostic> violations;
 };
 
 // Runs a compiled program on initial shapes. Holds no state between calls

@@ -12,7 +12,7 @@
 
 namespace coniectura::eval {
 
-enum class BlockKind : uint8_t { None, Split, Comp };
+enum class BlockKind : uint8_t { None, Split, Comp, Pack };
 
 struct OpSignature {
     std::string_view name;

@@ -293,6 +293,20 @@ void Run::Op(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx, bool &spaw
         cur.geometry = Geometry::MakeFaces(std::move(set));
         return;
     }
+    case OpId::Pack:
+        OpPack(item, cur, f, ctx);
+        spawned = true;
+        return;
+    case OpId::AlongEdges:
+        OpAlongEdges(item, cur, f, ctx);
+        spawned = true;
+        return;
+    case OpId::Size:  // a request to the enclosing pack, read by its measure pass
+        for (const CExpr &a : item.args) num(&a - item.args.data(), "size()");
+        return;
+    case OpId::Room: OpRoom(item, cur, f, ctx); return;
+    case OpId::Connect: OpConnect(item, cur, f, ctx); return;
+    case OpId::Window: OpWindow(item, cur, f); return;
     case OpId::Ignored: return;
     }
 }

@@ -59,8 +59,16 @@ struct CExpr {
 enum class OpId : uint16_t {
     Split, Comp, Extrude, T, S, R, Center, AlignScopeToAxes, PrimitiveCube, PrimitiveQuad,
     PrimitiveCylinder, Insert, Color, Set, Report, Print, RoofHip, RoofGable, RoofShed,
-    RoofPyramid, Ignored,
+    RoofPyramid,
+    // The house layout (paper 000): containers, size requests, rooms, connections,
+    // windows in the outside walls, copies along a shape's edges.
+    Pack, Size, Room, Connect, Window, AlongEdges,
+    Ignored,
 };
+
+// How a pack deals with space along its axis its parts do not ask for, and
+// with parts narrower than it across (CItem::iarg2).
+enum class PackAlign : uint8_t { Stretch, Start, Center, End };
 
 // Which faces a comp(f) part selects.
 enum class CompSelector : uint8_t {
@@ -87,6 +95,13 @@ struct CCompPart {
     FileLoc loc;
 };
 
+// A part of a pack: one shape (a rule call or a leaf) in bodies[body].
+struct CPackPart {
+    int32_t body = -1;
+    bool filler = false;  // `~Name`: repeated to fill the space left
+    FileLoc loc;
+};
+
 struct CItem {
     enum class Kind : uint8_t { Rule, Leaf, Op, Push, Nil, Stochastic, Case };
     Kind kind = Kind::Leaf;
@@ -96,6 +111,7 @@ struct CItem {
     OpId op = OpId::Ignored;
     int32_t iarg = 0;   // Op: axis or mode decoded from a keyword argument
     int32_t iarg2 = 0;
+    int32_t iarg3 = 0;
     std::vector<CExpr> args;
     std::vector<CSuccessor> bodies;  // Push: [0]; Stochastic, Case: branches then else; block parts
     std::vector<CExpr> conditions;   // Case
@@ -103,6 +119,7 @@ struct CItem {
     int32_t site = -1;
     CSplitNode split;                // Op Split
     std::vector<CCompPart> comp;     // Op Comp
+    std::vector<CPackPart> pack;     // Op Pack, AlongEdges
     int32_t asset = -1;              // Op Insert with a literal path: index into Program::assets
 };
 
@@ -167,6 +184,8 @@ struct Program {
     std::multimap<std::string, int32_t> rulesByName;
     std::string startRule;  // the @StartRule, or empty
     std::vector<std::string> reportKeys;  // literal report() keys, first-use order
+    // Names of the shapes a house adds to its rooms (walls, street doors, windows).
+    int32_t wallSymbol = -1, doorSymbol = -1, windowSymbol = -1;
 
     // The rule called `name` with `arity` parameters, or -1.
     int32_t FindRule(const std::string &name, int arity) const;

@@ -10,13 +10,10 @@
 
 #include "core/base/random.h"
 #include "core/eval/interpreter.h"
+#include "core/geom/floor_plan.h"
 #include "core/geom/split_layout.h"
 
 namespace coniectura::eval::detail {
-
-using geom::Geometry;
-using geom::Scope;
-
 
 using geom::Geometry;
 using geom::Scope;
@@ -35,6 +32,26 @@ using Node = KeyNode;
 
 using AttrSets = std::vector<std::pair<int32_t, Value>>;
 
+// connect(A, B, kind): A and B are shape symbols (b = -1: the street). It
+// steers the packs below the rule that declares it and becomes an opening.
+struct Connection {
+    int32_t a = -1, b = -1;
+    geom::OpeningKind kind = geom::OpeningKind::Door;
+    double width = 0.9, height = 2.1;
+    FileLoc loc;
+    int32_t node = -1;  // the shape-tree node of the declaring rule
+};
+using Connections = std::vector<Connection>;
+
+// A pack must put the part holding `symbol` at one end of `axis` (it
+// connects to something beyond that end: a neighbouring part, the street).
+struct EndDemand {
+    int32_t symbol = -1;
+    int axis = 0;
+    bool high = false;
+};
+using EndDemands = std::vector<EndDemand>;
+
 struct Shape {
     Scope scope;
     Geometry geometry;
@@ -44,28 +61,68 @@ struct Shape {
     int32_t splitIndex = 0, splitTotal = 0, compIndex = 0, compTotal = 0;
     std::shared_ptr<const AttrSets> sets;  // set(attr, v), inherited by successors
     Scope parentScope;                     // for center()
+    std::shared_ptr<const Connections> connects;  // declared above, inherited
+    std::shared_ptr<const EndDemands> demands;    // from the packs above
+    bool packed = false;  // its scope was given by a pack (not to be sized from its parts)
+    int32_t room = -1;    // the house room it belongs to (room())
+};
+
+// How many children of each name a rule application has made so far.
+using OrdinalCounters = std::vector<std::pair<int32_t, int32_t>>;
+
+inline int32_t NextOrdinal(OrdinalCounters &counters, int32_t symbol) {
+    for (auto &[s, n] : counters) {
+        if (s == symbol) return n++;
+    }
+    counters.emplace_back(symbol, 1);
+    return 0;
+}
+
+// Naming context of a rule application: the node of the shape the rule runs
+// on, and the ordinals of the children it has made.
+struct Ctx {
+    int32_t node = -1;
+    int32_t label = -1;
+    FileLoc loc;
+    OrdinalCounters counters;
+
+    int32_t NextOrdinal(int32_t symbol) { return detail::NextOrdinal(counters, symbol); }
+};
+
+// What the measure pass of a pack learns about one part before placing it:
+// the size it asks for (0 on an axis: any) and the shape names inside it.
+// A part is elastic along an axis where it takes more room than it asks for:
+// it asks for none (0), or it holds an elastic part or fillers.
+struct Measured {
+    glm::dvec3 size{0.0};
+    glm::bvec3 elastic{true};
+    std::vector<int32_t> symbols;
+};
+
+// Naming context of the measure pass: node hashes only, no tree is built.
+struct MeasureCtx {
+    uint64_t hash = 0;
+    OrdinalCounters counters;
+};
+
+// The house being laid out: opened by the outermost pack on a horizontal
+// shape, finished (walls, openings, plan) when that pack is done.
+struct House {
+    geom::FloorPlan plan;
+    int32_t node = -1;
+    std::vector<int32_t> roomNodes;  // parallel to plan.rooms
+    std::vector<glm::vec4> roomColors;
+    std::vector<Connection> connections;
+    std::vector<int32_t> windowAssets;  // parallel to plan.windows
+    std::vector<FileLoc> windowLocs;
+    std::vector<base::Diagnostic> violations;
 };
 
 struct Frame {
     const Value *params = nullptr;
 };
 
-// Naming context of a rule application: the node of the shape the rule runs
-// on, and how many children of each name it has made so far.
-struct Ctx {
-    int32_t node = -1;
-    int32_t label = -1;
-    FileLoc loc;
-    std::vector<std::pair<int32_t, int32_t>> counters;
 
-    int32_t NextOrdinal(int32_t symbol) {
-        for (auto &[s, n] : counters) {
-            if (s == symbol) return n++;
-        }
-        counters.emplace_back(symbol, 1);
-        return 0;
-    }
-};
 
 inline double AsNumber(const Value &v, const FileLoc &loc, const char *what) {
     if (const double *d = std::get_if<double>(&v)) return *d;
@@ -125,6 +182,19 @@ class Run {
     void BuildPattern(const CSplitNode &n, Shape &cur, const Frame &f,
                       geom::SplitPatternNode &out);
 
+    // The house layout (ops_house.cpp)
+    void OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
+    void OpRoom(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
+    void OpConnect(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
+    void OpWindow(const CItem &item, Shape &cur, const Frame &f);
+    void OpAlongEdges(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
+    Measured MeasureRule(const CRule &rule, Shape shape, uint64_t hash, std::vector<Value> args);
+    bool MeasureItems(const CSuccessor &succ, Shape &cur, const Frame &f, MeasureCtx &ctx,
+                      Measured &out);
+    Measured MeasurePack(const CItem &item, Shape &cur, const Frame &f, MeasureCtx &ctx);
+    void FinishHouse(const FileLoc &loc);
+    void Violation(const FileLoc &loc, std::string message);
+
     const Program &prog_;
     const DeriveOptions &opt_;
     DeriveResult &res_;
@@ -137,6 +207,8 @@ class Run {
     std::vector<const CExpr *> attrInit_;
     int depth_ = 0;
     std::vector<geom::SplitSlice> slices_;
+    bool measuring_ = false;        // inside a pack's measure pass: nothing is built
+    std::unique_ptr<House> house_;  // the house being laid out, if any
 };
 
 }  // namespace coniectura::eval::detail

@@ -1,0 +1,744 @@
+// The house layout of paper 000 inside the rule language: pack (containers
+// sized by their parts), size and room (what a part asks of its container),
+// connect, window, alongEdges, and the walls raised from the finished plan.
+//
+// A pack runs in two passes. The measure pass walks each part's rules without
+// building anything — with the very streams the real derivation will use, so
+// every random choice it sees is the one that will be made — until the part
+// states its size (size(), room(), or a pack of its own, measured the same way
+// recursively). Then the parts are ordered and placed top-down and derived.
+#include <algorithm>
+#include <cmath>
+
+#include "core/base/hash.h"
+#include "core/eval/pack_order.h"
+#include "core/eval/run.h"
+
+namespace coniectura::eval::detail {
+
+namespace {
+
+constexpr double kEps = 1e-9;
+constexpr const char *kAxisNames[] = {"x", "y", "z"};
+
+// The axis a pack's shape is flat along: a face's normal axis, or y (up) for
+// a volume.
+int FlatAxis(const Shape &s) {
+    if (s.geometry.kind == Geometry::Kind::Rect) return s.geometry.flatAxis;
+    for (int a : {1, 0, 2}) {
+        if (s.scope.size[a] == 0) return a;
+    }
+    return 1;
+}
+
+std::string Metres(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f m", v);
+    return buf;
+}
+
+double Contact(const geom::PlanRoom &p, const geom::PlanRoom &q) {
+    auto overlap = [](double a0, double a1, double b0, double b1) {
+        return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+    };
+    double len = 0;
+    for (int a = 0; a < 2; ++a) {
+        int o = 1 - a;
+        if (std::abs(p.max[a] - q.min[a]) < kEps || std::abs(q.max[a] - p.min[a]) < kEps) {
+            len = std::max(len, overlap(p.min[o], p.max[o], q.min[o], q.max[o]));
+        }
+    }
+    return len;
+}
+
+}  // namespace
+
+void Run::Violation(const FileLoc &loc, std::string message) {
+    if (house_) {
+        house_->violations.push_back({base::Severity::Warning, loc, std::move(message)});
+    } else {
+        res_.violations.push_back({base::Severity::Warning, loc, std::move(message)});
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The measure pass
+
+Measured Run::MeasureRule(const CRule &rule, Shape shape, uint64_t hash, std::vector<Value> args) {
+    if (++depth_ > opt_.maxDepth) {
+        Fail(rule.loc, "derivation deeper than " + std::to_string(opt_.maxDepth) +
+                           " rules (runaway recursion in '" + rule.name + "'?)");
+    }
+    shape.rng = base::RandomStream(base::Hash(shapeSeed_, hash));
+    MeasureCtx ctx{hash, {}};
+    Measured m;
+    MeasureItems(rule.body, shape, Frame{args.data()}, ctx, m);
+    --depth_;
+    return m;
+}
+
+// Walks a successor as the derivation would, up to the item that states the
+// shape's size; returns true once it has (or once nothing more can: a leaf,
+// NIL, an operation that makes parts of its own).
+bool Run::MeasureItems(const CSuccessor &succ, Shape &cur, const Frame &f, MeasureCtx &ctx,
+                       Measured &out) {
+    auto num = [&](const CItem &item, size_t i, const char *what) {
+        double v = Num(item.args[i], cur, f, what);
+        if (!(v >= 0) || !std::isfinite(v)) {
+            Fail(item.args[i].loc, std::string(what) + ": a size is a finite number >= 0");
+        }
+        return v;
+    };
+    for (const CItem &item : succ.items) {
+        switch (item.kind) {
+        case CItem::Kind::Leaf:
+        case CItem::Kind::Nil: return true;
+        case CItem::Kind::Push: continue;  // runs on a copy: never the shape's own size
+        case CItem::Kind::Rule: {
+            // Delegation (A --> B(…)): B's size is A's.
+            uint64_t hash = base::Hash(ctx.hash, prog_.symbols[item.name].hash,
+                                       static_cast<uint64_t>(NextOrdinal(ctx.counters, item.name)));
+            std::vector<Value> args;
+            for (const CExpr &a : item.args) args.push_back(Eval(a, cur, f));
+            Shape child = cur;
+            child.parentScope = cur.scope;
+            Measured m = MeasureRule(prog_.rules[item.rule], child, hash, std::move(args));
+            out.size = m.size;
+            out.elastic = m.elastic;
+            out.symbols.push_back(item.name);
+            out.symbols.insert(out.symbols.end(), m.symbols.begin(), m.symbols.end());
+            return true;
+        }
+        case CItem::Kind::Stochastic: {
+            int32_t b = Choose(item.thresholds, item.site, cur);
+            if (MeasureItems(item.bodies[b], cur, f, ctx, out)) return true;
+            continue;
+        }
+        case CItem::Kind::Case: {
+            size_t b = item.conditions.size();
+            for (size_t i = 0; i < item.conditions.size(); ++i) {
+                if (AsBool(Eval(item.conditions[i], cur, f), item.conditions[i].loc,
+                           "case condition")) {
+                    b = i;
+                    break;
+                }
+            }
+            if (MeasureItems(item.bodies[b], cur, f, ctx, out)) return true;
+            continue;
+        }
+        case CItem::Kind::Op: break;
+        }
+        switch (item.op) {
+        case OpId::Pack: {
+            Measured m = MeasurePack(item, cur, f, ctx);
+            out.size = m.size;
+            out.elastic = m.elastic;
+            out.symbols.insert(out.symbols.end(), m.symbols.begin(), m.symbols.end());
+            return true;
+        }
+        case OpId::Room:
+            out.size = glm::dvec3(num(item, 0, "room()"), 0, num(item, 1, "room()"));
+            out.elastic = glm::equal(out.size, glm::dvec3(0.0));
+            return true;
+        case OpId::Size:
+            out.size = glm::dvec3(num(item, 0, "size()"), num(item, 1, "size()"),
+                                  num(item, 2, "size()"));
+            out.elastic = glm::equal(out.size, glm::dvec3(0.0));
+            return true;
+        case OpId::Set:
+        case OpId::T:
+        case OpId::S:
+        case OpId::R:
+        case OpId::Center:
+        case OpId::AlignScopeToAxes:
+        case OpId::Color:
+        case OpId::PrimitiveCube:
+        case OpId::PrimitiveQuad:
+        case OpId::PrimitiveCylinder: {
+            Ctx none;
+            bool spawned = false;
+            Op(item, cur, f, none, spawned);
+            continue;
+        }
+        case OpId::Report:
+        case OpId::Print:
+        case OpId::Connect:
+        case OpId::Window:
+            // Evaluated for their draws only, so the stream stays in step.
+            for (const CExpr &a : item.args) Eval(a, cur, f);
+            continue;
+        case OpId::Insert:
+        case OpId::Ignored: continue;
+        default: return true;  // split, comp, extrude, roofs, alongEdges
+        }
+    }
+    return false;
+}
+
+Measured Run::MeasurePack(const CItem &item, Shape &cur, const Frame &f, MeasureCtx &ctx) {
+    const int a = item.iarg, flat = FlatAxis(cur), c = 3 - a - flat;
+    // Elastic along the axis when any part is (it takes the extra room);
+    // across only when every part is (stretching it stretches them all).
+    Measured out;
+    out.elastic = glm::bvec3(true);
+    if (a != flat) out.elastic[a] = false;
+    for (const CPackPart &p : item.pack) {
+        const CItem &it = item.bodies[p.body].items[0];
+        uint64_t hash = base::Hash(ctx.hash, prog_.symbols[it.name].hash,
+                                   static_cast<uint64_t>(NextOrdinal(ctx.counters, it.name)));
+        out.symbols.push_back(it.name);
+        std::vector<Value> args;
+        for (const CExpr &e : it.args) args.push_back(Eval(e, cur, f));
+        Measured m;
+        if (it.kind == CItem::Kind::Rule) {
+            Shape child = cur;
+            child.parentScope = cur.scope;
+            m = MeasureRule(prog_.rules[it.rule], child, hash, std::move(args));
+        }
+        out.symbols.insert(out.symbols.end(), m.symbols.begin(), m.symbols.end());
+        if (a == flat) continue;  // OpPack fails on it
+        if (!p.filler) out.size[a] += m.size[a];
+        out.elastic[a] = out.elastic[a] || p.filler || m.elastic[a];
+        out.size[c] = std::max(out.size[c], m.size[c]);
+        out.elastic[c] = out.elastic[c] && m.elastic[c];
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------
+// pack
+
+namespace {
+
+struct PackPart {
+    const CItem *shape = nullptr;  // the part's rule call or leaf
+    int32_t node = -1;
+    std::vector<Value> args;
+    Measured measured;
+    double length = 0, cross = 0, offset = 0;  // along, across, offset across
+};
+
+bool Holds(const PackPart &p, int32_t symbol) {
+    return p.shape->name == symbol ||
+           std::find(p.measured.symbols.begin(), p.measured.symbols.end(), symbol) !=
+               p.measured.symbols.end();
+}
+
+int PartHolding(const std::vector<PackPart> &parts, int32_t symbol) {
+    for (size_t i = 0; i < parts.size(); ++i) {
+        if (Holds(parts[i], symbol)) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+}  // namespace
+
+void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
+    const int a = item.iarg, flat = FlatAxis(cur), c = 3 - a - flat;
+    const auto align = static_cast<PackAlign>(item.iarg2);
+    if (a == flat) {
+        Fail(item.loc, std::string("pack(") + kAxisNames[a] + "): the shape is flat along " +
+                           kAxisNames[a] + "; pack along one of its other axes");
+    }
+    // The outermost pack on a horizontal shape lays out a house.
+    const bool opensHouse = !house_ && flat == 1;
+    if (opensHouse) {
+        house_ = std::make_unique<House>();
+        house_->node = ctx.node;
+        house_->plan.frame.origin = cur.scope.origin;
+        house_->plan.frame.axes = cur.scope.axes;
+        auto t = prog_.attrByName.find("wallThickness");
+        if (t != prog_.attrByName.end()) {
+            house_->plan.wallThickness = AsNumber(AttrValue(t->second, cur), item.loc,
+                                                  "attr wallThickness");
+        }
+    }
+    if (house_ && cur.connects) {
+        for (const Connection &k : *cur.connects) {
+            bool known = std::any_of(house_->connections.begin(), house_->connections.end(),
+                                     [&](const Connection &h) {
+                                         return h.loc == k.loc && h.node == k.node;
+                                     });
+            if (!known) house_->connections.push_back(k);
+        }
+    }
+
+    // Measure every part, in declaration order (which also fixes their keys).
+    std::vector<PackPart> parts;
+    std::vector<int> fillers;  // indices into parts
+    for (const CPackPart &p : item.pack) {
+        PackPart part;
+        part.shape = &item.bodies[p.body].items[0];
+        part.node = NewNode(ctx.node, part.shape->name, ctx.NextOrdinal(part.shape->name));
+        for (const CExpr &e : part.shape->args) part.args.push_back(Eval(e, cur, f));
+        if (part.shape->kind == CItem::Kind::Rule) {
+            bool was = measuring_;
+            measuring_ = true;
+            Shape child = cur;
+            child.parentScope = cur.scope;
+            part.measured = MeasureRule(prog_.rules[part.shape->rule], child,
+                                        nodes_[part.node].hash, part.args);
+            measuring_ = was;
+        }
+        if (p.filler) fillers.push_back(static_cast<int>(parts.size()));
+        parts.push_back(std::move(part));
+    }
+    std::vector<bool> isFiller(parts.size(), false);
+    for (int i : fillers) isFiller[i] = true;
+
+    // The container's size: given by the pack above, or that of its parts.
+    double need = 0, needCross = 0, fixedSum = 0;
+    int flexible = 0;
+    for (size_t i = 0; i < parts.size(); ++i) {
+        const glm::dvec3 &s = parts[i].measured.size;
+        needCross = std::max(needCross, s[c]);
+        if (isFiller[i]) continue;
+        need += s[a];
+        fixedSum += s[a];
+        if (parts[i].measured.elastic[a]) ++flexible;
+    }
+    // Unless a pack above gave it its size, a container takes the size its
+    // parts ask for; where some part asks for none (a flexible part or a
+    // filler), it also takes the room its shape has (the lot).
+    double L = cur.scope.size[a], C = cur.scope.size[c];
+    if (!cur.packed) {
+        bool elastic = flexible > 0 || !fillers.empty();
+        bool elasticCross = std::all_of(parts.begin(), parts.end(), [&](const PackPart &p) {
+            return p.measured.elastic[c];
+        });
+        L = elastic ? std::max(need, L) : need;
+        C = elasticCross ? std::max(needCross, C) : needCross;
+        cur.scope.size[a] = L;
+        cur.scope.size[c] = C;
+    }
+
+    if (house_ && flat == 1 && cur.room < 0) {  // a container of rooms, not one inside a room
+        glm::dvec3 d = cur.scope.origin - house_->plan.frame.origin;
+        geom::PlanContainer box;
+        box.key = ElementKey(prog_, nodes_, ctx.node);
+        box.min = glm::dvec2(glm::dot(d, house_->plan.frame.axes[0]),
+                             glm::dot(d, house_->plan.frame.axes[2]));
+        box.max = box.min + glm::dvec2(cur.scope.size.x, cur.scope.size.z);
+        house_->plan.containers.push_back(std::move(box));
+    }
+
+    // Space along the axis: elastic parts share it (on top of what they ask
+    // for), else fillers fill it, else the alignment decides.
+    double left = L - fixedSum, start = 0, scale = 1;
+    if (left < -kEps) {
+        Violation(item.loc, std::string("pack: the parts ask for ") + Metres(fixedSum) +
+                                " along " + kAxisNames[a] + ", the container has " + Metres(L) +
+                                ": they are shrunk to fit");
+        scale = fixedSum > 0 ? L / fixedSum : 1;
+        left = 0;
+    }
+    for (size_t i = 0; i < parts.size(); ++i) {
+        parts[i].length = parts[i].measured.size[a] * scale;
+        if (parts[i].measured.elastic[a] && !isFiller[i]) parts[i].length += left / flexible;
+    }
+    // Fillers: as many copies as fit their size best (cycling through the
+    // filler kinds), sharing the space equally; each copy where its filler
+    // was declared.
+    std::vector<int> copiesOf(parts.size(), 0);
+    if (flexible == 0 && !fillers.empty() && left > kEps) {
+        double nominal = 0;
+        for (int i : fillers) nominal += parts[i].length;
+        nominal /= static_cast<double>(fillers.size());
+        double copies = nominal > 0 ? std::max(1.0, std::round(left / nominal)) : 1.0;
+        if (copies > 100000) Fail(item.loc, "pack: more than 100,000 fillers needed");
+        double total = 0;
+        for (int k = 0; k < static_cast<int>(copies); ++k) {
+            int kind = fillers[k % fillers.size()];
+            ++copiesOf[kind];
+            total += parts[kind].length > 0 ? parts[kind].length : 1;
+        }
+        for (int i : fillers) {
+            double w = parts[i].length > 0 ? parts[i].length : 1;
+            parts[i].length = w * left / total;
+        }
+        left = 0;
+    }
+    std::vector<int> placed;
+    const size_t declared = parts.size();
+    for (size_t i = 0; i < declared; ++i) {
+        if (!isFiller[i]) {
+            placed.push_back(static_cast<int>(i));
+            continue;
+        }
+        for (int k = 0; k < copiesOf[i]; ++k) {
+            int index = static_cast<int>(i);
+            if (k > 0) {  // the first copy is the declared part itself
+                PackPart copy = parts[i];
+                copy.node = NewNode(ctx.node, copy.shape->name, ctx.NextOrdinal(copy.shape->name));
+                index = static_cast<int>(parts.size());
+                parts.push_back(std::move(copy));
+            }
+            placed.push_back(index);
+        }
+    }
+    if (flexible == 0 && left > kEps) {
+        if (align == PackAlign::Stretch && fixedSum > 0) {
+            for (int i : placed) parts[i].length *= L / fixedSum;
+        } else if (align == PackAlign::Center) {
+            start = left / 2;
+        } else if (align == PackAlign::End) {
+            start = left;
+        }
+    }
+    // Across: the full width, or the part's own aligned in it.
+    for (int i : placed) {
+        PackPart &p = parts[i];
+        double s = p.measured.size[c];
+        if (s > C + kEps) {
+            Violation(item.loc, "pack: a part asks for " + Metres(s) + " across, the container has " +
+                                    Metres(C) + ": it is shrunk to fit");
+        }
+        p.cross = (align == PackAlign::Stretch || p.measured.elastic[c]) ? C : std::min(s, C);
+        p.offset = align == PackAlign::Center ? (C - p.cross) / 2
+                   : align == PackAlign::End  ? C - p.cross
+                                              : 0;
+    }
+
+    // The order: connections between parts make them neighbours; demands from
+    // above put a part at one end.
+    std::vector<PackPart> inOrder;
+    for (int i : placed) inOrder.push_back(parts[i]);
+    EndDemands demands;
+    if (cur.demands) demands = *cur.demands;
+    if (opensHouse && cur.connects) {
+        for (const Connection &k : *cur.connects) {
+            if (k.b < 0) demands.push_back({k.a, 2, false});  // the street is in front
+        }
+    }
+    PackOrderRequest req;
+    req.parts = static_cast<int>(inOrder.size());
+    req.shuffle = item.iarg3 == 0;
+    std::vector<const Connection *> pairs;
+    if (cur.connects) {
+        for (const Connection &k : *cur.connects) {
+            if (k.b < 0) continue;
+            int i = PartHolding(inOrder, k.a), j = PartHolding(inOrder, k.b);
+            if (i < 0 || j < 0 || i == j) continue;
+            req.adjacent.emplace_back(i, j);
+            pairs.push_back(&k);
+        }
+    }
+    for (const EndDemand &d : demands) {
+        if (d.axis != a) continue;
+        int i = PartHolding(inOrder, d.symbol);
+        if (i < 0) continue;
+        int &end = d.high ? req.last : req.first;
+        if (end < 0) end = i;
+        else if (end != i) {
+            Violation(item.loc, "pack: '" + prog_.symbols[d.symbol].name + "' cannot be at the " +
+                                    (d.high ? "end" : "start") + " too");
+        }
+    }
+    PackOrder order = OrderParts(req, cur.rng);
+    for (int k : order.droppedPairs) {
+        Violation(pairs[k]->loc, "connect(" + prog_.symbols[pairs[k]->a].name + ", " +
+                                     prog_.symbols[pairs[k]->b].name + "): no order of the parts "
+                                     "of the pack at " + item.loc.ToString() +
+                                     " puts them side by side with its other connections");
+    }
+    if (order.firstDropped || order.lastDropped) {
+        Violation(item.loc, "pack: a connection beyond the container cannot be met at its " +
+                                std::string(order.firstDropped ? "start" : "end"));
+    }
+
+    // Place and derive, in order.
+    double pos = start;
+    const int32_t total = static_cast<int32_t>(order.order.size());
+    for (int32_t k = 0; k < total; ++k) {
+        const PackPart &p = inOrder[order.order[k]];
+        CountShape(p.shape->loc);
+        Shape part = cur;
+        part.parentScope = cur.scope;
+        part.packed = true;
+        part.scope.origin = cur.scope.origin + cur.scope.axes[a] * pos +
+                            cur.scope.axes[c] * p.offset;
+        part.scope.size[a] = p.length;
+        part.scope.size[c] = p.cross;
+        part.geometry = cur.geometry.kind == Geometry::Kind::Box ? Geometry::MakeBox()
+                                                                 : Geometry::MakeRect(flat);
+        part.splitIndex = k;
+        part.splitTotal = total;
+        part.rng = base::RandomStream(base::Hash(shapeSeed_, nodes_[p.node].hash));
+        // What the part must put at its ends: demands from above that it
+        // holds, and its connections to the neighbours on either side.
+        auto childDemands = std::make_shared<EndDemands>();
+        for (const EndDemand &d : demands) {
+            if (Holds(p, d.symbol)) childDemands->push_back(d);
+        }
+        for (int side = 0; side < 2; ++side) {
+            int32_t n = side == 0 ? k - 1 : k + 1;
+            if (n < 0 || n >= total) continue;
+            const PackPart &q = inOrder[order.order[n]];
+            for (const Connection *pc : pairs) {
+                if (Holds(p, pc->a) && Holds(q, pc->b)) childDemands->push_back({pc->a, a, side == 1});
+                if (Holds(p, pc->b) && Holds(q, pc->a)) childDemands->push_back({pc->b, a, side == 1});
+            }
+        }
+        part.demands = std::move(childDemands);
+        pos += p.length;
+        if (p.shape->kind == CItem::Kind::Leaf) {
+            EmitLeaf(part, p.node, p.shape->loc);
+        } else {
+            ApplyRule(prog_.rules[p.shape->rule], part, p.node, p.args);
+        }
+    }
+    if (opensHouse) FinishHouse(item.loc);
+}
+
+// ---------------------------------------------------------------------------
+// room, connect, window, alongEdges
+
+void Run::OpRoom(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
+    double h = Num(item.args[2], cur, f, "room() height");
+    for (int i = 0; i < 2; ++i) {
+        double v = Num(item.args[i], cur, f, "room() size");
+        if (!(v >= 0) || !std::isfinite(v)) Fail(item.args[i].loc, "room(): a size is a finite number >= 0");
+    }
+    if (!(h > 0) || !std::isfinite(h)) Fail(item.args[2].loc, "room(): the height must be > 0");
+    if (!house_) {
+        Fail(item.loc, "room(): not inside a house; rooms are laid out by pack(…) on a "
+                       "horizontal shape (a lot or a footprint)");
+    }
+    const geom::PlanFrame &frame = house_->plan.frame;
+    if (glm::dot(cur.scope.axes[0], frame.axes[0]) < 1 - 1e-9 ||
+        glm::dot(cur.scope.axes[2], frame.axes[2]) < 1 - 1e-9) {
+        Fail(item.loc, "room(): the shape is turned against the house; rooms keep its axes");
+    }
+    glm::dvec3 d = cur.scope.origin - frame.origin;
+    geom::PlanRoom room;
+    room.key = ElementKey(prog_, nodes_, ctx.node);
+    room.label = prog_.symbols[nodes_[ctx.node].symbol].name;
+    room.min = glm::dvec2(glm::dot(d, frame.axes[0]), glm::dot(d, frame.axes[2]));
+    room.max = room.min + glm::dvec2(cur.scope.size.x, cur.scope.size.z);
+    room.height = h;
+    cur.room = static_cast<int32_t>(house_->plan.rooms.size());
+    house_->plan.rooms.push_back(std::move(room));
+    house_->roomNodes.push_back(ctx.node);
+    house_->roomColors.push_back(cur.color);
+}
+
+void Run::OpConnect(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
+    Connection k;
+    k.a = item.iarg;
+    k.b = item.iarg2;
+    k.kind = static_cast<geom::OpeningKind>(item.iarg3);
+    if (k.kind == geom::OpeningKind::Passage) k.width = 1.2, k.height = 2.4;
+    if (item.args.size() == 2) {
+        k.width = Num(item.args[0], cur, f, "connect() width");
+        k.height = Num(item.args[1], cur, f, "connect() height");
+        if (!(k.width > 0) || !(k.height > 0) || !std::isfinite(k.width) ||
+            !std::isfinite(k.height)) {
+            Fail(item.loc, "connect(): the opening's width and height must be > 0");
+        }
+    }
+    k.loc = item.loc;
+    k.node = ctx.node;
+    auto list = std::make_shared<Connections>();
+    if (cur.connects) *list = *cur.connects;
+    list->push_back(k);
+    cur.connects = std::move(list);
+    if (house_) house_->connections.push_back(k);
+}
+
+void Run::OpWindow(const CItem &item, Shape &cur, const Frame &f) {
+    geom::PlanWindow w;
+    w.side = item.iarg;
+    w.width = Num(item.args[0], cur, f, "window() width");
+    w.height = Num(item.args[1], cur, f, "window() height");
+    w.sill = Num(item.args[2], cur, f, "window() sill");
+    if (!(w.width > 0) || !(w.height > 0) || !(w.sill >= 0) || !std::isfinite(w.width) ||
+        !std::isfinite(w.height) || !std::isfinite(w.sill)) {
+        Fail(item.loc, "window(): width and height must be > 0, the sill >= 0");
+    }
+    if (!house_ || cur.room < 0) Fail(item.loc, "window(): only in a room (after room())");
+    w.room = cur.room;
+    house_->plan.windows.push_back(w);
+    house_->windowAssets.push_back(item.asset);
+    house_->windowLocs.push_back(item.loc);
+}
+
+void Run::OpAlongEdges(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
+    double spacing = Num(item.args[0], cur, f, "alongEdges() spacing");
+    double inset = Num(item.args[1], cur, f, "alongEdges() inset");
+    double d = Num(item.args[2], cur, f, "alongEdges() diameter");
+    if (!(spacing > 0) || !(inset >= 0) || !(d > 0) || !std::isfinite(spacing + inset + d)) {
+        Fail(item.loc, "alongEdges(): spacing and diameter must be > 0, the inset >= 0");
+    }
+    const int flat = FlatAxis(cur);
+    const int p0 = flat == 0 ? 1 : 0, p1 = flat == 2 ? 1 : 2;
+    const double w = cur.scope.size[p0] - 2 * inset, h = cur.scope.size[p1] - 2 * inset;
+    if (w < -kEps || h < -kEps) return;  // the inset leaves no edge
+    // Front edge first, then right, back and left; corners once.
+    const glm::dvec2 corners[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    std::vector<glm::dvec2> points;
+    for (int e = 0; e < 4; ++e) {
+        glm::dvec2 from = corners[e], to = corners[(e + 1) % 4];
+        double len = glm::length(to - from);
+        if (len / spacing > 1e6) Fail(item.loc, "alongEdges(): more than a million copies an edge");
+        int n = std::max(1, static_cast<int>(std::lround(len / spacing)));
+        for (int k = 0; k < n; ++k) {
+            glm::dvec2 p = from + (to - from) * (static_cast<double>(k) / n);
+            if (points.empty() || glm::length(p - points.back()) > kEps) points.push_back(p);
+        }
+    }
+    while (points.size() > 1 && glm::length(points.back() - points.front()) <= kEps) points.pop_back();
+
+    const CItem &shape = item.bodies[item.pack[0].body].items[0];
+    std::vector<Value> args;
+    for (const CExpr &e : shape.args) args.push_back(Eval(e, cur, f));
+    const int32_t total = static_cast<int32_t>(points.size());
+    for (int32_t k = 0; k < total; ++k) {
+        CountShape(shape.loc);
+        int32_t node = NewNode(ctx.node, shape.name, ctx.NextOrdinal(shape.name));
+        Shape copy = cur;
+        copy.parentScope = cur.scope;
+        copy.scope.origin += cur.scope.axes[p0] * (inset + points[k].x - d / 2) +
+                             cur.scope.axes[p1] * (inset + points[k].y - d / 2);
+        copy.scope.size[p0] = d;
+        copy.scope.size[p1] = d;
+        copy.geometry = Geometry::MakeRect(flat);
+        copy.splitIndex = k;
+        copy.splitTotal = total;
+        copy.rng = base::RandomStream(base::Hash(shapeSeed_, nodes_[node].hash));
+        if (shape.kind == CItem::Kind::Leaf) {
+            EmitLeaf(copy, node, shape.loc);
+        } else {
+            ApplyRule(prog_.rules[shape.rule], copy, node, args);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The finished house: connections to rooms, walls, openings, plan
+
+void Run::FinishHouse(const FileLoc &loc) {
+    std::unique_ptr<House> house = std::move(house_);
+    geom::FloorPlan &plan = house->plan;
+    const size_t nRooms = plan.rooms.size();
+    for (base::Diagnostic &d : house->violations) res_.violations.push_back(std::move(d));
+    if (nRooms == 0) return;  // a layout of shapes, not of rooms: no house
+
+    // The rooms a connection's name stands for: those below the declaring
+    // rule with that name on their path (the room itself or a container).
+    auto below = [&](int32_t symbol, int32_t under) {
+        std::vector<int> found;
+        for (size_t r = 0; r < nRooms; ++r) {
+            bool has = false;
+            for (int32_t n = house->roomNodes[r]; n >= 0; n = nodes_[n].parent) {
+                has = has || nodes_[n].symbol == symbol;
+                if (n == under) {
+                    if (has) found.push_back(static_cast<int>(r));
+                    break;
+                }
+            }
+        }
+        return found;
+    };
+    auto named = [&](int32_t symbol, int32_t under) {
+        std::vector<int> found = below(symbol, under);
+        return found.empty() ? below(symbol, house->node) : found;
+    };
+    for (const Connection &k : house->connections) {
+        std::string declared = "connect(" + prog_.symbols[k.a].name + ", " +
+                               (k.b < 0 ? std::string("street") : prog_.symbols[k.b].name) + ")";
+        std::vector<int> as = named(k.a, k.node);
+        std::vector<int> bs = k.b < 0 ? std::vector<int>{geom::PlanConnection::kStreet}
+                                      : named(k.b, k.node);
+        if (as.empty() || bs.empty()) {
+            res_.violations.push_back({base::Severity::Warning, k.loc,
+                                       declared + ": no room '" +
+                                           prog_.symbols[as.empty() ? k.a : k.b].name +
+                                           "' in this house"});
+            continue;
+        }
+        geom::PlanConnection pc;
+        pc.kind = k.kind;
+        pc.width = k.width;
+        pc.height = k.height;
+        pc.declared = declared;
+        pc.a = as[0];
+        pc.b = bs[0];
+        double best = -1;
+        for (int ra : as) {
+            for (int rb : bs) {
+                if (ra == rb) continue;
+                double len = rb < 0 ? -plan.rooms[ra].min.y : Contact(plan.rooms[ra], plan.rooms[rb]);
+                if (len > best + kEps) best = len, pc.a = ra, pc.b = rb;
+            }
+        }
+        plan.connections.push_back(std::move(pc));
+    }
+    geom::BuildWalls(plan);
+
+    int unmet = 0;
+    for (size_t i = 0; i < plan.connections.size(); ++i) {
+        if (plan.connections[i].met) continue;
+        ++unmet;
+        res_.violations.push_back({base::Severity::Warning, loc,
+                                   plan.connections[i].declared + ": the rooms share no wall "
+                                   "long enough for the opening"});
+    }
+    std::vector<int> unreachable = geom::UnreachableRooms(plan);
+    res_.reports.push_back({"house.rooms", static_cast<double>(nRooms), initialIndex_});
+    res_.reports.push_back({"house.unmetConnections", static_cast<double>(unmet), initialIndex_});
+    res_.reports.push_back(
+        {"house.unreachableRooms", static_cast<double>(unreachable.size()), initialIndex_});
+
+    // Walls, street doors and windows become leaves of their rooms.
+    std::vector<OrdinalCounters> counters(nRooms);
+    auto emit = [&](int room, int32_t symbol, Shape &s) {
+        CountShape(loc);
+        int32_t parent = house->roomNodes[room];
+        int32_t node = NewNode(parent, symbol, NextOrdinal(counters[room], symbol));
+        EmitLeaf(s, node, loc);
+    };
+    const glm::dmat3 &axes = plan.frame.axes;
+    static const glm::vec4 kWood(0.42f, 0.29f, 0.17f, 1.0f);
+    static const glm::vec4 kGlass(0.55f, 0.65f, 0.70f, 1.0f);
+    for (size_t w = 0; w < plan.walls.size(); ++w) {
+        const geom::WallSegment &seg = plan.walls[w];
+        int owner = seg.left >= 0 ? seg.left : seg.right;
+        if (owner < 0) continue;
+        Shape s;
+        s.color = house->roomColors[owner];
+        if (opt_.buildMeshes) {
+            s.scope.origin = plan.frame.World(seg.a.x, seg.a.y);
+            s.geometry = geom::FacesInFrame(axes, geom::WallFaces(plan, static_cast<int>(w)), s.scope);
+        }
+        emit(owner, prog_.wallSymbol, s);
+        // Openings get their frames: a leaf for street doors, a window asset.
+        glm::dvec2 dir = glm::normalize(seg.b - seg.a);
+        glm::dvec3 x = axes * glm::dvec3(dir.x, 0, dir.y), y = axes[1];
+        glm::dvec3 z = glm::cross(x, y);
+        for (const geom::WallOpening &o : seg.openings) {
+            bool window = o.window >= 0;
+            if (!window && !o.exterior) continue;
+            Shape s2;
+            double depth = window ? seg.thickness : 0.06;
+            glm::dvec2 at = seg.a + dir * o.from;
+            s2.scope.axes = glm::dmat3(x, y, z);
+            s2.scope.origin = plan.frame.World(at.x, at.y, o.bottom) - z * (depth / 2);
+            s2.scope.size = glm::dvec3(o.to - o.from, o.top - o.bottom, depth);
+            s2.geometry = Geometry::MakeBox();
+            s2.color = window ? kGlass : kWood;
+            int room = o.exterior ? plan.connections[o.connection].a : plan.windows[o.window].room;
+            if (window && house->windowAssets[o.window] >= 0) {
+                int32_t id = house->windowAssets[o.window];
+                s2.geometry.kind = Geometry::Kind::Faces;
+                s2.geometry.faces = std::shared_ptr<const geom::FaceSet>(prog_.assets[id],
+                                                                          &prog_.assets[id]->faces);
+                s2.asset = id;
+                s2.color = house->roomColors[room];
+            }
+            emit(room, window ? prog_.windowSymbol : prog_.doorSymbol, s2);
+        }
+    }
+    res_.plans.push_back(std::move(plan));
+}
+
+}  // namespace coniectura::eval::detail
