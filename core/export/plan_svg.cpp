@@ -1,0 +1,469 @@
+#include "core/export/plan_svg.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/export/color.h"
+
+namespace coniectura::exporter {
+
+namespace {
+
+// --- Text ----------------------------------------------------------------------------------
+
+// The length of the UTF-8 sequence at s[i] when it encodes a character XML 1.0 allows, else
+// 0: malformed or truncated sequences, overlong forms, surrogates, code points above
+// U+10FFFF, U+FFFE and U+FFFF, and control characters other than tab, LF and CR.
+size_t XmlCharLength(std::string_view s, size_t i) {
+    auto c = static_cast<unsigned char>(s[i]);
+    size_t len = c < 0x80           ? 1
+                 : (c >> 5) == 0x6  ? 2
+                 : (c >> 4) == 0xE  ? 3
+                 : (c >> 3) == 0x1E ? 4
+                                    : 0;
+    if (len == 0 || i + len > s.size()) return 0;
+    char32_t cp = len == 1 ? c : c & (0x7Fu >> len);
+    for (size_t k = 1; k < len; ++k) {
+        auto d = static_cast<unsigned char>(s[i + k]);
+        if ((d & 0xC0) != 0x80) return 0;
+        cp = (cp << 6) | (d & 0x3F);
+    }
+    static constexpr std::array<char32_t, 5> kShortest = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < kShortest[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+    if (cp == 0xFFFE || cp == 0xFFFF) return 0;
+    if (cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r') return 0;
+    return len;
+}
+
+// `s` as XML text, good both as element content and inside a double-quoted attribute.
+// Tab and line breaks become character references because attribute-value normalisation
+// would turn raw ones into spaces.
+std::string Escape(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (size_t i = 0; i < s.size();) {
+        size_t len = XmlCharLength(s, i);
+        if (len == 0) {
+            out += "\xEF\xBF\xBD";  // U+FFFD for the offending byte
+            ++i;
+            continue;
+        }
+        if (len > 1) {
+            out.append(s, i, len);
+            i += len;
+            continue;
+        }
+        switch (s[i]) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&apos;"; break;
+        case '\t': out += "&#9;"; break;
+        case '\n': out += "&#10;"; break;
+        case '\r': out += "&#13;"; break;
+        default: out += s[i];
+        }
+        ++i;
+    }
+    return out;
+}
+
+// Code points in valid UTF-8 (bytes that are not continuation bytes).
+size_t CodePoints(std::string_view s) {
+    return static_cast<size_t>(std::count_if(
+        s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+// The first `n` code points of `s`.
+std::string_view FirstCodePoints(std::string_view s, size_t n) {
+    size_t i = 0;
+    for (size_t seen = 0; i < s.size(); ++i) {
+        if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80 && seen++ == n) break;
+    }
+    return s.substr(0, i);
+}
+
+// A coordinate in user units: two decimals (a hundredth of a pixel is below anything a
+// viewer shows), trailing zeros dropped, locale-independent, never "-0".
+std::string Num(double v) {
+    char buf[64];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 2);
+    if (ec != std::errc()) return "0";
+    std::string s(buf, end);
+    if (s.find('.') != std::string::npos) {
+        while (s.back() == '0') s.pop_back();
+        if (s.back() == '.') s.pop_back();
+    }
+    return s == "-0" ? "0" : s;
+}
+
+std::string Hex(const glm::vec3 &c) {
+    return ColorHex(glm::vec4(c, 1.0f));
+}
+
+// --- Plan geometry -------------------------------------------------------------------------
+
+struct Box2 {
+    glm::dvec2 min{std::numeric_limits<double>::infinity()};
+    glm::dvec2 max{-std::numeric_limits<double>::infinity()};
+    void Add(glm::dvec2 p) { min = glm::min(min, p), max = glm::max(max, p); }
+    bool Empty() const { return !(min.x <= max.x && min.y <= max.y); }
+};
+
+double Thickness(const geom::FloorPlan &plan, const geom::WallSegment &w) {
+    return w.thickness > 0 ? w.thickness : plan.wallThickness;  // walls built before it was set
+}
+
+// The rooms and the walls' full thickness: what the drawing must hold.
+Box2 PlanBounds(const geom::FloorPlan &plan) {
+    Box2 b;
+    for (const geom::PlanRoom &r : plan.rooms) b.Add(r.min), b.Add(r.max);
+    for (const geom::WallSegment &w : plan.walls) {
+        glm::dvec2 h(Thickness(plan, w) / 2);
+        for (glm::dvec2 p : {w.a, w.b}) b.Add(p - h), b.Add(p + h);
+    }
+    return b;
+}
+
+// Distances along a wall segment.
+struct Span {
+    double from, to;
+};
+
+// The pieces of wall between the openings. The segment's own ends are extended by half the
+// thickness: rooms meet on the centre lines, so without it every outside corner would show
+// a notch of (t/2)². Collinear neighbours overlap by the same amount, which fill hides.
+std::vector<Span> WallPieces(const geom::WallSegment &w, double length, double thickness) {
+    std::vector<Span> pieces;
+    double at = -thickness / 2;
+    for (const geom::WallOpening &o : w.openings) {
+        double from = std::clamp(o.from, 0.0, length), to = std::clamp(o.to, 0.0, length);
+        if (from > at + 1e-9) pieces.push_back({at, from});
+        at = std::max(at, to);
+    }
+    if (length + thickness / 2 > at + 1e-9) pieces.push_back({at, length + thickness / 2});
+    return pieces;
+}
+
+// The round length of the scale bar nearest (in ratio) to `target` metres: 1, 2 or 5 ×
+// 10^k, as a number and as text ("2", "0.5", "10").
+std::pair<double, std::string> RoundLength(double target) {
+    int e = static_cast<int>(std::floor(std::log10(std::max(target, 1e-6))));
+    std::pair<double, std::string> best;
+    double bestRatio = std::numeric_limits<double>::infinity();
+    for (int k = e - 1; k <= e + 1; ++k) {
+        for (int m : {1, 2, 5}) {
+            double v = m * std::pow(10.0, k);
+            double ratio = std::max(v / target, target / v);
+            if (ratio >= bestRatio) continue;
+            bestRatio = ratio;
+            // Written from the digits, so the text is exact ("0.2", never 0.2000000004).
+            best = {v, k >= 0 ? std::to_string(m) + std::string(size_t(k), '0')
+                              : "0." + std::string(size_t(-k - 1), '0') + std::to_string(m)};
+        }
+    }
+    return best;
+}
+
+// Plan metres to SVG user units, with the orientation of plan_svg.h.
+struct View {
+    double scale = 1;    // user units per metre
+    glm::dvec2 topLeft;  // where the plan's bounding box starts on the page
+    Box2 bounds;         // of the plan, metres
+    bool uLeftward = false;
+
+    glm::dvec2 operator()(glm::dvec2 uv) const {
+        double du = uLeftward ? bounds.max.x - uv.x : uv.x - bounds.min.x;
+        return topLeft + glm::dvec2(du, bounds.max.y - uv.y) * scale;
+    }
+};
+
+std::string Point(glm::dvec2 p) {
+    return Num(p.x) + "," + Num(p.y);
+}
+
+// A rectangle given by four page corners in order: <rect> when it is axis-aligned (every
+// wall of a plan of rectangular rooms), <polygon> otherwise. `attrs` starts with a space.
+std::string Quad(const std::array<glm::dvec2, 4> &c, const std::string &attrs) {
+    glm::dvec2 lo = glm::min(glm::min(c[0], c[1]), glm::min(c[2], c[3]));
+    glm::dvec2 hi = glm::max(glm::max(c[0], c[1]), glm::max(c[2], c[3]));
+    bool aligned = true;
+    for (const glm::dvec2 &p : c) {
+        bool onX = std::abs(p.x - lo.x) < 1e-6 || std::abs(p.x - hi.x) < 1e-6;
+        bool onY = std::abs(p.y - lo.y) < 1e-6 || std::abs(p.y - hi.y) < 1e-6;
+        aligned = aligned && onX && onY;
+    }
+    if (aligned) {
+        return "<rect" + attrs + " x=\"" + Num(lo.x) + "\" y=\"" + Num(lo.y) + "\" width=\"" +
+               Num(hi.x - lo.x) + "\" height=\"" + Num(hi.y - lo.y) + "\"/>";
+    }
+    return "<polygon" + attrs + " points=\"" + Point(c[0]) + " " + Point(c[1]) + " " + Point(c[2]) +
+           " " + Point(c[3]) + "\"/>";
+}
+
+std::string Line(glm::dvec2 a, glm::dvec2 b, const std::string &attrs = "") {
+    return "<line x1=\"" + Num(a.x) + "\" y1=\"" + Num(a.y) + "\" x2=\"" + Num(b.x) + "\" y2=\"" +
+           Num(b.y) + "\"" + attrs + "/>";
+}
+
+// A wall's frame: start, unit direction, the unit normal to its left (towards `left`).
+struct WallFrame {
+    glm::dvec2 a, dir, left;
+    double length, thickness;
+
+    // Nothing for a segment of no length: it has no direction to draw along.
+    static std::optional<WallFrame> Of(const geom::FloorPlan &plan, const geom::WallSegment &w) {
+        double length = glm::length(w.b - w.a);
+        if (!(length > 0)) return std::nullopt;
+        glm::dvec2 dir = (w.b - w.a) / length;
+        return WallFrame{w.a, dir, {-dir.y, dir.x}, length, Thickness(plan, w)};
+    }
+    glm::dvec2 At(double along, double across = 0) const { return a + dir * along + left * across; }
+    std::array<glm::dvec2, 4> Band(double from, double to, double halfWidth) const {
+        return {At(from, -halfWidth), At(to, -halfWidth), At(to, halfWidth), At(from, halfWidth)};
+    }
+};
+
+// --- Parts of the drawing ------------------------------------------------------------------
+
+// The label in the largest font up to maxLabelSize that fits `avail` (user units, by an
+// estimate: DejaVu Sans averages about 0.62 em a character), shortened with "…" below
+// minLabelSize. Empty text when not even one character fits.
+std::pair<std::string, double> FitLabel(std::string_view label, glm::dvec2 avail,
+                                        const PlanSvgOptions &o) {
+    constexpr double kAdvance = 0.62;
+    size_t n = CodePoints(label);
+    if (n == 0 || avail.y < o.minLabelSize) return {"", 0};
+    double size = std::min({o.maxLabelSize, avail.y, avail.x / (kAdvance * double(n))});
+    if (size >= o.minLabelSize) return {std::string(label), size};
+    auto fits = static_cast<size_t>(std::max(avail.x / (kAdvance * o.minLabelSize), 0.0));
+    if (fits < 2) return {"", 0};
+    return {std::string(FirstCodePoints(label, fits - 1)) + "\xE2\x80\xA6", o.minLabelSize};
+}
+
+void AppendRooms(std::string &svg, const geom::FloorPlan &plan, const View &view,
+                 const PlanSvgOptions &o) {
+    // Labels keep clear of the walls, half of whose thickness lies inside the room. The
+    // outline only shows a plan without walls: with them it would cross every gap.
+    bool walls = !plan.walls.empty();
+    double inset = walls ? plan.wallThickness * view.scale : 0.0;
+    svg += "<g class=\"rooms\" fill=\"" + Hex(o.roomFill) + "\" stroke=\"" +
+           (walls ? std::string("none") : Hex(o.roomOutline)) + "\" stroke-width=\"1\">\n";
+    for (const geom::PlanRoom &r : plan.rooms) {
+        glm::dvec2 p = view(r.min), q = view(r.max);
+        glm::dvec2 lo = glm::min(p, q), hi = glm::max(p, q);
+        svg += "<g class=\"room\" data-key=\"" + Escape(r.key) + "\" data-label=\"" +
+               Escape(r.label) + "\"><title>" +
+               (r.label.empty() ? Escape(r.key) : Escape(r.label) + " (" + Escape(r.key) + ")") +
+               "</title><rect x=\"" + Num(lo.x) + "\" y=\"" + Num(lo.y) + "\" width=\"" +
+               Num(hi.x - lo.x) + "\" height=\"" + Num(hi.y - lo.y) + "\"/>";
+        auto [text, size] = o.showLabels
+                                ? FitLabel(r.label, hi - lo - glm::dvec2(inset + 4, inset + 2), o)
+                                : std::pair<std::string, double>{};
+        if (!text.empty()) {
+            glm::dvec2 c = (lo + hi) / 2.0;
+            svg += "<text class=\"label\" x=\"" + Num(c.x) + "\" y=\"" + Num(c.y) +
+                   "\" dy=\"0.35em\" text-anchor=\"middle\" font-size=\"" + Num(size) +
+                   "\" fill=\"" + Hex(o.ink) + "\" stroke=\"none\">" + Escape(text) + "</text>";
+        }
+        svg += "</g>\n";
+    }
+    svg += "</g>\n";
+}
+
+void AppendWalls(std::string &svg, const geom::FloorPlan &plan, const View &view,
+                 const PlanSvgOptions &o) {
+    svg += "<g class=\"walls\" fill=\"" + Hex(o.wall) + "\" stroke=\"none\">\n";
+    for (size_t i = 0; i < plan.walls.size(); ++i) {
+        std::optional<WallFrame> frame = WallFrame::Of(plan, plan.walls[i]);
+        if (!frame) continue;
+        const WallFrame &f = *frame;
+        for (const Span &s : WallPieces(plan.walls[i], f.length, f.thickness)) {
+            std::array<glm::dvec2, 4> c = f.Band(s.from, s.to, f.thickness / 2);
+            for (glm::dvec2 &p : c) p = view(p);
+            svg += Quad(c, " class=\"wall\" data-wall=\"" + std::to_string(i) + "\"") + "\n";
+        }
+    }
+    svg += "</g>\n";
+}
+
+void AppendOpenings(std::string &svg, const geom::FloorPlan &plan, const View &view,
+                    const PlanSvgOptions &o) {
+    svg +=
+        "<g class=\"openings\" fill=\"none\" stroke=\"" + Hex(o.ink) + "\" stroke-width=\"1\">\n";
+    for (size_t i = 0; i < plan.walls.size(); ++i) {
+        const geom::WallSegment &w = plan.walls[i];
+        std::optional<WallFrame> frame = WallFrame::Of(plan, w);
+        if (!frame) continue;
+        const WallFrame &f = *frame;
+        for (const geom::WallOpening &op : w.openings) {
+            double from = std::clamp(op.from, 0.0, f.length), to = std::clamp(op.to, 0.0, f.length);
+            if (!(to > from)) continue;
+            bool window = op.window >= 0;
+            const char *kind = window                                  ? "window"
+                               : op.kind == geom::OpeningKind::Passage ? "passage"
+                               : op.kind == geom::OpeningKind::Curtain ? "curtain"
+                                                                       : "door";
+            svg += "<g class=\"opening " + std::string(kind) + "\" data-wall=\"" +
+                   std::to_string(i) + "\"";
+            svg += window ? " data-window=\"" + std::to_string(op.window) + "\""
+                          : " data-connection=\"" + std::to_string(op.connection) + "\"";
+            svg += ">";
+            bool known = !window && op.connection >= 0 &&
+                         op.connection < static_cast<int>(plan.connections.size());
+            if (known && !plan.connections[op.connection].declared.empty())
+                svg += "<title>" + Escape(plan.connections[op.connection].declared) + "</title>";
+            std::array<glm::dvec2, 4> gap = f.Band(from, to, f.thickness / 2);
+            for (glm::dvec2 &p : gap) p = view(p);
+            svg += Quad(gap, " class=\"gap\" stroke=\"none\"");
+            if (window) {
+                // Glass: two thin lines inside the wall's thickness.
+                for (double across : {-f.thickness / 4, f.thickness / 4})
+                    svg += Line(view(f.At(from, across)), view(f.At(to, across)));
+            } else if (op.kind == geom::OpeningKind::Curtain) {
+                svg += Line(view(f.At(from)), view(f.At(to)), " stroke-dasharray=\"3 2\"");
+            } else if (op.kind == geom::OpeningKind::Door && op.exterior) {
+                // The leaf stands open at right angles, hinged at the start jamb, into the
+                // room (street doors of the period open inwards); the arc is its swing.
+                double inwards = w.left >= 0 || w.right < 0 ? 1.0 : -1.0;
+                double width = to - from;
+                glm::dvec2 hinge = view(f.At(from)), tip = view(f.At(from, inwards * width));
+                glm::dvec2 shut = view(f.At(to));
+                glm::dvec2 t = tip - hinge, e = shut - hinge;
+                // SVG's positive angles turn from +x towards +y (downwards on the page).
+                int sweep = t.x * e.y - t.y * e.x > 0 ? 1 : 0;
+                std::string r = Num(width * view.scale);
+                svg += "<path d=\"M" + Point(hinge) + " L" + Point(tip) + " A" + r + "," + r +
+                       " 0 0 " + std::to_string(sweep) + " " + Point(shut) + "\"/>";
+            }
+            svg += "</g>\n";
+        }
+    }
+    svg += "</g>\n";
+}
+
+void AppendUnmet(std::string &svg, const geom::FloorPlan &plan, const View &view,
+                 const Box2 &bounds, const PlanSvgOptions &o) {
+    auto centre = [&](int room) { return (plan.rooms[room].min + plan.rooms[room].max) / 2.0; };
+    int rooms = static_cast<int>(plan.rooms.size());
+    std::string body;
+    for (const geom::PlanConnection &c : plan.connections) {
+        bool street = c.b == geom::PlanConnection::kStreet;
+        if (c.met || c.a < 0 || c.a >= rooms || (!street && (c.b < 0 || c.b >= rooms))) continue;
+        glm::dvec2 a = centre(c.a);
+        // The street lies in front of the house: the front edge straight below the room.
+        glm::dvec2 b = street ? glm::dvec2(a.x, bounds.min.y) : centre(c.b);
+        glm::dvec2 pa = view(a), pb = view(b), m = (pa + pb) / 2.0;
+        body += "<g class=\"unmet\" data-declared=\"" + Escape(c.declared) + "\" data-from=\"" +
+                Escape(plan.rooms[c.a].key) + "\" data-to=\"" +
+                (street ? std::string("street") : Escape(plan.rooms[c.b].key)) + "\"><title>" +
+                Escape(c.declared.empty() ? "connection not met" : c.declared + " not met") +
+                "</title>" + Line(pa, pb, " stroke-dasharray=\"6 4\"") + "<path d=\"M" +
+                Point(m + glm::dvec2(-4, -4)) + " L" + Point(m + glm::dvec2(4, 4)) + " M" +
+                Point(m + glm::dvec2(-4, 4)) + " L" + Point(m + glm::dvec2(4, -4)) +
+                "\" stroke-width=\"2\"/></g>\n";
+    }
+    if (body.empty()) return;
+    svg += "<g class=\"unmet-connections\" fill=\"none\" stroke=\"" + Hex(o.unmet) +
+           "\" stroke-width=\"1.5\">\n" + body + "</g>\n";
+}
+
+// The scale bar, its top left corner at `at`: a bar with end ticks, then its length.
+void AppendScale(std::string &svg, double planWidth, double scale, glm::dvec2 at,
+                 const PlanSvgOptions &o) {
+    auto [metres, text] = RoundLength(planWidth / 5);
+    double len = metres * scale;
+    std::string ink = Hex(o.ink);
+    svg += "<g class=\"scale\" data-metres=\"" + text + "\" fill=\"" + ink + "\">";
+    svg += "<rect x=\"" + Num(at.x) + "\" y=\"" + Num(at.y) + "\" width=\"" + Num(len) +
+           "\" height=\"4\"/>";
+    for (double x : {at.x, at.x + len - 1})
+        svg += "<rect x=\"" + Num(x) + "\" y=\"" + Num(at.y - 4) + "\" width=\"1\" height=\"12\"/>";
+    svg += "<text x=\"" + Num(at.x + len + 6) + "\" y=\"" + Num(at.y + 2) +
+           "\" dy=\"0.35em\" font-size=\"11\">" + text + " m</text></g>\n";
+}
+
+// Arrows of +u and +v from `origin` (page units), each with its letter.
+void AppendAxes(std::string &svg, const View &view, glm::dvec2 origin, const PlanSvgOptions &o) {
+    constexpr double kLength = 22;
+    svg += "<g class=\"axes\" stroke=\"" + Hex(o.ink) + "\" fill=\"none\" stroke-width=\"1\">";
+    struct Axis {
+        glm::dvec2 dir;
+        const char *name;
+    };
+    for (Axis a : {Axis{{view.uLeftward ? -1.0 : 1.0, 0.0}, "u"}, Axis{{0.0, -1.0}, "v"}}) {
+        glm::dvec2 tip = origin + a.dir * kLength, side(-a.dir.y, a.dir.x);
+        svg += "<path d=\"M" + Point(origin) + " L" + Point(tip) + " M" +
+               Point(tip - a.dir * 5.0 + side * 3.0) + " L" + Point(tip) + " L" +
+               Point(tip - a.dir * 5.0 - side * 3.0) + "\"/>";
+        glm::dvec2 label = tip + a.dir * 7.0;
+        svg += "<text x=\"" + Num(label.x) + "\" y=\"" + Num(label.y) +
+               "\" dy=\"0.35em\" text-anchor=\"middle\" font-size=\"11\" stroke=\"none\" fill=\"" +
+               Hex(o.ink) + "\">" + a.name + "</text>";
+    }
+    svg += "</g>\n";
+}
+
+}  // namespace
+
+std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
+    Box2 bounds = PlanBounds(plan);
+    bool empty = bounds.Empty();
+    if (empty) bounds.min = bounds.max = glm::dvec2(0);
+    glm::dvec2 size = bounds.max - bounds.min;
+    double margin = std::max(o.margin, 0.0);
+
+    View view;
+    view.bounds = bounds;
+    view.uLeftward = o.viewFromAbove && glm::determinant(plan.frame.axes) >= 0;
+    view.scale = o.pixelsPerMetre > 0
+                     ? o.pixelsPerMetre
+                     : std::max(o.targetWidth - 2 * margin, 1.0) / std::max(size.x, 1e-3);
+    // The band under the plan holds the scale bar on the left and the arrows on the right;
+    // a narrow plan still leaves them room side by side.
+    bool band = !empty && (o.showScale || o.showAxes);
+    double titleH = o.title.empty() ? 0.0 : 24.0, bandH = band ? 40.0 : 0.0;
+    double planW = size.x * view.scale, planH = size.y * view.scale;
+    double contentW = std::max(planW, band ? 180.0 : 0.0);
+    double width = contentW + 2 * margin, height = 2 * margin + titleH + planH + bandH;
+    view.topLeft = {margin + (contentW - planW) / 2, margin + titleH};
+
+    std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + Num(width) +
+           "\" height=\"" + Num(height) + "\" viewBox=\"0 0 " + Num(width) + " " + Num(height) +
+           "\" font-family=\"DejaVu Sans, Verdana, sans-serif\">\n";
+    if (!o.title.empty()) svg += "<title>" + Escape(o.title) + "</title>\n";
+    svg += "<desc>Floor plan, 1 m = " + Num(view.scale) +
+           " units. The front (v = min) is at the bottom, v grows upwards; u grows to the " +
+           (view.uLeftward ? "left" : "right") +
+           (o.viewFromAbove ? " (seen from above)." : " (a u-v chart).") + "</desc>\n";
+    svg += "<rect class=\"background\" width=\"" + Num(width) + "\" height=\"" + Num(height) +
+           "\" fill=\"" + Hex(o.background) + "\"/>\n";
+    if (!o.title.empty()) {
+        svg += "<text class=\"title\" x=\"" + Num(margin) + "\" y=\"" + Num(margin + 15) +
+               "\" font-size=\"16\" fill=\"" + Hex(o.ink) + "\">" + Escape(o.title) + "</text>\n";
+    }
+    if (!empty) {
+        AppendRooms(svg, plan, view, o);
+        AppendWalls(svg, plan, view, o);
+        AppendOpenings(svg, plan, view, o);
+        AppendUnmet(svg, plan, view, bounds, o);
+        double bandTop = view.topLeft.y + planH;
+        if (o.showScale) AppendScale(svg, size.x, view.scale, {margin, bandTop + 18}, o);
+        if (o.showAxes) {
+            double x = width - margin - (view.uLeftward ? 8.0 : 38.0);
+            AppendAxes(svg, view, {x, bandTop + 34}, o);
+        }
+    }
+    svg += "</svg>\n";
+    return svg;
+}
+
+}  // namespace coniectura::exporter

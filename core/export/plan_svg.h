@@ -1,0 +1,74 @@
+#pragma once
+
+// A house's floor plan (core/geom/floor_plan.h) as a standalone SVG 1.1 drawing.
+//
+// Orientation: the house front (v = min) is at the bottom, v grows upwards. With
+// viewFromAbove (the default) the drawing is the plan seen from above, never a mirror
+// image: for a right-handed plan frame (det(axes) > 0, the usual case) u then grows to the
+// LEFT, for a left-handed one to the right — the picture render's View::Top shows of the
+// same house when its front faces +z. viewFromAbove = false draws a u–v chart instead (u to
+// the right whatever the frame), which mirrors a right-handed house.
+//
+// Contents, back to front, each in a group of its own:
+//   <g class="room" data-key data-label>  per room: its rectangle (to the wall centre lines),
+//                                        filled lightly (outlined only when the plan has no
+//                                        walls), and its label centred in it;
+//   <rect class="wall" data-wall>        per piece of wall between openings: the wall's
+//                                        thickness along its centre line, each end of the
+//                                        segment extended by half the thickness so corners
+//                                        close (a <polygon> for an oblique wall);
+//   <g class="opening door|passage|curtain|window" data-wall data-connection|data-window>
+//                                        per opening: an unfilled rect over the gap (for
+//                                        CSS) and its mark — an exterior door's leaf and
+//                                        quarter-circle swing, into its room; a curtain's
+//                                        dashed centre line; a window's thin double line;
+//   <g class="unmet" data-declared>      per connection not met (met = false): a red dashed
+//                                        line between the room centres (to the front edge
+//                                        of the drawing for a street connection) with a
+//                                        cross at its middle;
+//   <g class="scale">                    a bar of a round length (1, 2 or 5 × 10^k m, about
+//                                        a fifth of the plan's width) and its length ("2 m");
+//   <g class="axes">                     arrows of +u and +v, in the bottom right corner.
+// Colours are presentation attributes, so any CSS rule overrides them. Every piece of text
+// (title, labels, keys, declared connections) is XML-escaped; invalid UTF-8 and control
+// characters become U+FFFD. The same plan and options always give the same bytes.
+
+#include <glm/glm.hpp>
+#include <string>
+
+#include "core/geom/floor_plan.h"
+
+namespace coniectura::exporter {
+
+struct PlanSvgOptions {
+    // Scale in SVG user units (CSS pixels) per metre; 0 or less: fit the plan into
+    // targetWidth.
+    double pixelsPerMetre = 0.0;
+    double targetWidth = 800.0;  // user units, margins included, when pixelsPerMetre <= 0
+    double margin = 16.0;        // user units around the drawing
+    std::string title;           // the document's <title>, also drawn above the plan; "": none
+    bool showLabels = true;      // room labels
+    bool showScale = true;       // the scale bar
+    bool showAxes = true;        // the u/v arrows
+    bool viewFromAbove = true;   // see the orientation above
+    // Label font sizes in user units: the largest that fits the room between the walls, at
+    // most maxLabelSize; below minLabelSize the label is cut short with "…" (and left out
+    // when the room is not even minLabelSize high). The full label stays in the room's
+    // <title>.
+    double maxLabelSize = 14.0, minLabelSize = 6.0;
+    // sRGB colours in [0,1].
+    glm::vec3 background{1.0f, 1.0f, 1.0f};
+    glm::vec3 roomFill{0.953f, 0.933f, 0.894f};
+    glm::vec3 roomOutline{0.72f, 0.69f, 0.63f};  // drawn only when the plan has no walls
+    glm::vec3 wall{0.17f, 0.17f, 0.17f};
+    glm::vec3 unmet{0.84f, 0.15f, 0.16f};
+    glm::vec3 ink{0.1f, 0.1f, 0.1f};  // text, marks, scale bar, arrows
+};
+
+// The SVG document of `plan`. Walls are read from plan.walls as they are (draw after
+// BuildWalls; without walls only the rooms show). Connections or windows naming rooms or
+// walls that do not exist are left out rather than trusted. An empty plan gives a valid
+// document with only the background (and title).
+std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &options = {});
+
+}  // namespace coniectura::exporter

@@ -1,0 +1,280 @@
+#include "render/plan_image.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "render/color.h"
+
+namespace coniectura::render {
+namespace {
+
+// A small house with its walls built by hand (the one of tests/export/plan_svg_test.cpp):
+//
+//   v=12 +-----------window----------+
+//        |         Atrium            |
+//   v=4  +--curtain--+passage+--door--+
+//        | Cubiculum | Fauces| Taberna|
+//   v=0  +-----------+-door--+-window-+
+//        u=0         4       6        10
+// Connections Taberna–street and Cubiculum–Fauces are not met.
+geom::FloorPlan SmallHouse() {
+    using geom::OpeningKind;
+    geom::FloorPlan plan;
+    plan.rooms = {{"House/Fauces", "Fauces", {4, 0}, {6, 4}, 4.0},
+                  {"House/Atrium", "Atrium", {0, 4}, {10, 12}, 4.0},
+                  {"House/Cubiculum", "Cubiculum", {0, 0}, {4, 4}, 4.0},
+                  {"House/Taberna", "Taberna", {6, 0}, {10, 4}, 4.0}};
+    const int street = geom::PlanConnection::kStreet;
+    struct C {
+        int a, b;
+        OpeningKind kind;
+        bool met;
+    };
+    for (C c : {C{0, street, OpeningKind::Door, true}, C{0, 1, OpeningKind::Passage, true},
+                C{1, 2, OpeningKind::Curtain, true}, C{3, 1, OpeningKind::Door, true},
+                C{3, street, OpeningKind::Door, false}, C{2, 0, OpeningKind::Door, false}}) {
+        geom::PlanConnection pc;
+        pc.a = c.a, pc.b = c.b, pc.kind = c.kind, pc.met = c.met;
+        plan.connections.push_back(pc);
+    }
+    auto wall = [&](glm::dvec2 a, glm::dvec2 b, int left, int right) {
+        plan.walls.push_back({a, b, left, right, 0.45, 4.0, {}});
+    };
+    auto opening = [&](double from, double to, OpeningKind kind, int connection, int window) {
+        geom::WallOpening o;
+        o.from = from, o.to = to, o.kind = kind, o.connection = connection, o.window = window;
+        o.exterior = connection == 0;
+        plan.walls.back().openings.push_back(o);
+    };
+    wall({0, 0}, {4, 0}, 2, -1);
+    wall({4, 0}, {6, 0}, 0, -1), opening(0.55, 1.45, OpeningKind::Door, 0, -1);
+    wall({6, 0}, {10, 0}, 3, -1), opening(1.5, 2.5, OpeningKind::Door, -1, 1);
+    wall({10, 0}, {10, 4}, 3, -1);
+    wall({10, 4}, {10, 12}, 1, -1);
+    wall({10, 12}, {0, 12}, 1, -1), opening(4.5, 5.5, OpeningKind::Door, -1, 0);
+    wall({0, 12}, {0, 4}, 1, -1);
+    wall({0, 4}, {0, 0}, 2, -1);
+    wall({0, 4}, {4, 4}, 1, 2), opening(1.2, 2.8, OpeningKind::Curtain, 2, -1);
+    wall({4, 4}, {6, 4}, 1, 0), opening(0.1, 1.9, OpeningKind::Passage, 1, -1);
+    wall({6, 4}, {10, 4}, 1, 3), opening(1.5, 2.4, OpeningKind::Door, 3, -1);
+    wall({4, 0}, {4, 4}, 2, 0);
+    wall({6, 0}, {6, 4}, 0, 3);
+    return plan;
+}
+
+struct Px {
+    int r, g, b;
+    bool operator==(const Px &) const = default;
+};
+
+// The pixel under plan point `uv`.
+Px At(const Image8 &img, const PlanImageLayout &layout, glm::dvec2 uv) {
+    glm::dvec2 p = layout.Pixel(uv);
+    int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+    EXPECT_TRUE(x >= 0 && y >= 0 && x < img.width && y < img.height) << x << "," << y;
+    if (!(x >= 0 && y >= 0 && x < img.width && y < img.height)) return {-1, -1, -1};
+    const uint8_t *c = img.At(x, y);
+    return {c[0], c[1], c[2]};
+}
+
+Px Quantized(const glm::vec3 &c) {
+    return {QuantizeUnit(c.r), QuantizeUnit(c.g), QuantizeUnit(c.b)};
+}
+
+bool Dark(Px p) {
+    return p.r < 80 && p.g < 80 && p.b < 80;
+}
+
+TEST(PlanImage, SizeAndFit) {
+    geom::FloorPlan plan = SmallHouse();
+    Image8 img = DrawPlan(plan);
+    EXPECT_EQ(img.width, 512);
+    EXPECT_EQ(img.height, 512);
+    EXPECT_EQ(img.channels, 3);
+
+    PlanImageOptions o;
+    o.width = 300, o.height = 200, o.margin = 10;
+    img = DrawPlan(plan, o);
+    EXPECT_EQ(img.width, 300);
+    EXPECT_EQ(img.height, 200);
+    // 10.45 × 12.45 m (walls included) into 280 × (180 − the 30-pixel band): height decides.
+    PlanImageLayout layout = LayoutPlanImage(plan, o);
+    EXPECT_NEAR(layout.pixelsPerMetre, 150.0 / 12.45, 1e-9);
+    glm::dvec2 a = layout.Pixel({-0.225, -0.225}), b = layout.Pixel({10.225, 12.225});
+    EXPECT_NEAR(std::abs(a.x - b.x), 10.45 * layout.pixelsPerMetre, 1e-9);
+    EXPECT_NEAR(std::min(a.y, b.y), 10.0, 1e-9);  // the top margin
+    EXPECT_NEAR(std::max(a.y, b.y), 160.0, 1e-9);
+    EXPECT_NEAR((a.x + b.x) / 2, 150.0, 1e-9);  // centred across
+
+    o.width = 0;
+    EXPECT_EQ(DrawPlan(plan, o).pixels.size(), 0u);
+}
+
+TEST(PlanImage, FrontAtTheBottomSeenFromAbove) {
+    geom::FloorPlan plan = SmallHouse();
+    PlanImageLayout above = LayoutPlanImage(plan, {});
+    EXPECT_TRUE(above.uLeftward);  // identity frame: right-handed
+    EXPECT_GT(above.Pixel({5, 2}).y, above.Pixel({5, 8}).y);
+    EXPECT_GT(above.Pixel({2, 2}).x, above.Pixel({8, 2}).x);
+    PlanImageOptions chart;
+    chart.viewFromAbove = false;
+    EXPECT_FALSE(LayoutPlanImage(plan, chart).uLeftward);
+    plan.frame.axes[2] = -plan.frame.axes[2];  // left-handed
+    EXPECT_FALSE(LayoutPlanImage(plan, {}).uLeftward);
+}
+
+// Rooms, walls, gaps and marks where the plan puts them, with and without anti-aliasing.
+TEST(PlanImage, RoomsWallsAndGaps) {
+    geom::FloorPlan plan = SmallHouse();
+    for (bool aa : {true, false}) {
+        SCOPED_TRACE(aa ? "anti-aliased" : "aliased");
+        PlanImageOptions o;
+        o.antiAlias = aa;
+        Image8 img = DrawPlan(plan, o);
+        PlanImageLayout layout = LayoutPlanImage(plan, o);
+        Px fill = Quantized(o.roomFill);
+        // Away from the labels, which sit at the room centres.
+        EXPECT_EQ(At(img, layout, {2.5, 10}), fill);  // Atrium
+        EXPECT_EQ(At(img, layout, {9, 1}), fill);     // Taberna
+        EXPECT_EQ(At(img, layout, {5, 3}), fill);     // Fauces
+        // Wall centre lines: a point a third into every piece between openings (the middle
+        // of some is crossed by an unmet connection's red line).
+        for (const geom::WallSegment &w : plan.walls) {
+            double length = glm::length(w.b - w.a), from = 0;
+            auto piece = [&](double to) {
+                glm::dvec2 p = w.a + (w.b - w.a) * ((2 * from + to) / 3 / length);
+                EXPECT_TRUE(Dark(At(img, layout, p))) << p.x << "," << p.y;
+            };
+            for (const geom::WallOpening &op : w.openings) piece(op.from), from = op.to;
+            piece(length);
+        }
+        EXPECT_TRUE(Dark(At(img, layout, {10, 8})));
+        // Gaps on the centre line: the street door, the passage, the interior door, the
+        // back window (its double line lies off the centre line).
+        for (glm::dvec2 gap :
+             {glm::dvec2(5, 0), glm::dvec2(5, 4), glm::dvec2(7.95, 4), glm::dvec2(5, 12)}) {
+            Px p = At(img, layout, gap);
+            EXPECT_FALSE(Dark(p)) << gap.x << "," << gap.y;
+            EXPECT_GT(p.r + p.g + p.b, 3 * 200) << gap.x << "," << gap.y;
+        }
+        // The cross in the middle of the unmet Cubiculum–Fauces line is red.
+        Px cross = At(img, layout, {3.5, 2});
+        EXPECT_GT(cross.r, 150);
+        EXPECT_LT(cross.g, 110);
+        EXPECT_LT(cross.b, 110);
+        if (!aa) {
+            EXPECT_EQ(cross, Quantized(o.unmet));
+        }
+    }
+}
+
+TEST(PlanImage, LabelsTitleAndScaleAreDrawn) {
+    geom::FloorPlan plan = SmallHouse();
+    PlanImageOptions o;
+    o.title = "Small house";
+    std::string error;
+    Image8 with = DrawPlan(plan, o, nullptr, &error);
+    EXPECT_EQ(error, "");
+    PlanImageLayout layout = LayoutPlanImage(plan, o);
+    auto inkIn = [](const Image8 &img, int x0, int y0, int x1, int y1) {
+        int n = 0;
+        for (int y = std::max(y0, 0); y < std::min(y1, img.height); ++y)
+            for (int x = std::max(x0, 0); x < std::min(x1, img.width); ++x)
+                n += img.At(x, y)[0] < 128;
+        return n;
+    };
+    glm::dvec2 atrium = layout.Pixel({5, 8});
+    int ax = static_cast<int>(atrium.x), ay = static_cast<int>(atrium.y);
+    EXPECT_GT(inkIn(with, ax - 30, ay - 10, ax + 30, ay + 10), 20);  // "Atrium"
+    EXPECT_GT(inkIn(with, 0, 0, 512, o.margin + 18), 20);            // the title
+    int bandTop = static_cast<int>(layout.Pixel({0, -0.225}).y);
+    EXPECT_GT(inkIn(with, 0, bandTop, 200, 512), 40);  // the bar and "2 m"
+
+    // The arrows keep the band, so the plan stays where it was.
+    o.showLabels = o.showScale = false;
+    Image8 without = DrawPlan(plan, o);
+    EXPECT_EQ(inkIn(without, ax - 30, ay - 10, ax + 30, ay + 10), 0);
+    EXPECT_EQ(inkIn(without, 0, bandTop, 200, 512), 0);
+    EXPECT_EQ(At(without, layout, {5, 8}), Quantized(o.roomFill));
+
+    o.showLabels = true;
+    o.font = "/nonexistent/font.ttf";
+    error.clear();
+    Image8 noFont = DrawPlan(plan, o, nullptr, &error);
+    EXPECT_NE(error, "");
+    EXPECT_EQ(noFont.width, 512);
+}
+
+TEST(PlanImage, SamePixelsEveryTime) {
+    geom::FloorPlan plan = SmallHouse();
+    PlanImageOptions o;
+    o.title = "Small house";
+    Image8 first = DrawPlan(plan, o);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(DrawPlan(plan, o).pixels, first.pixels);
+    o.antiAlias = false;
+    Image8 aliased = DrawPlan(plan, o);
+    EXPECT_EQ(DrawPlan(plan, o).pixels, aliased.pixels);
+    EXPECT_NE(aliased.pixels, first.pixels);
+
+    // A text cache shared with other drawings changes nothing.
+    o.antiAlias = true;
+    PlanTextCache cache;
+    PlanImageOptions other;
+    other.width = 300, other.height = 700, other.title = "Another";
+    DrawPlan(plan, other, &cache);
+    size_t entries = cache.Entries();
+    EXPECT_GT(entries, 4u);
+    EXPECT_EQ(DrawPlan(plan, o, &cache).pixels, first.pixels);
+    EXPECT_EQ(DrawPlan(plan, o, &cache).pixels, first.pixels);
+    EXPECT_GT(cache.Entries(), entries);  // the other title and sizes
+}
+
+TEST(PlanImage, TextMasksAreCroppedToTheirInk) {
+    PlanTextCache cache;
+    std::string error;
+    const PlanTextCache::Mask &m = cache.Get("Atrium", 14, kDefaultFont, &error);
+    EXPECT_EQ(error, "");
+    EXPECT_GT(m.width, 30);
+    EXPECT_LT(m.width, 70);
+    EXPECT_GE(m.height, 9);
+    EXPECT_LE(m.height, 14);
+    ASSERT_EQ(m.coverage.size(), size_t(m.width) * m.height);
+    // Ink on every edge of the crop.
+    auto column = [&](int x) {
+        int n = 0;
+        for (int y = 0; y < m.height; ++y) n += m.coverage[size_t(y) * m.width + x] > 0;
+        return n;
+    };
+    auto row = [&](int y) {
+        int n = 0;
+        for (int x = 0; x < m.width; ++x) n += m.coverage[size_t(y) * m.width + x] > 0;
+        return n;
+    };
+    EXPECT_GT(column(0), 0);
+    EXPECT_GT(column(m.width - 1), 0);
+    EXPECT_GT(row(0), 0);
+    EXPECT_GT(row(m.height - 1), 0);
+    EXPECT_EQ(cache.Entries(), 1u);
+    EXPECT_EQ(&cache.Get("Atrium", 14, kDefaultFont), &m);  // cached
+    EXPECT_EQ(cache.Get("", 14, kDefaultFont).width, 0);
+    EXPECT_EQ(cache.Get("Atrium", 14, "/nonexistent.ttf", &error).width, 0);
+    EXPECT_NE(error, "");
+}
+
+TEST(PlanImage, EmptyPlanAndPlanWithoutWalls) {
+    PlanImageOptions o;
+    Image8 empty = DrawPlan(geom::FloorPlan{}, o);
+    EXPECT_EQ(LayoutPlanImage(geom::FloorPlan{}, o).pixelsPerMetre, 0);
+    for (uint8_t v : empty.pixels) ASSERT_EQ(v, 255);
+
+    geom::FloorPlan plan = SmallHouse();
+    plan.walls.clear();
+    Image8 img = DrawPlan(plan, o);
+    PlanImageLayout layout = LayoutPlanImage(plan, o);
+    EXPECT_EQ(At(img, layout, {2.5, 10}), Quantized(o.roomFill));
+    EXPECT_FALSE(Dark(At(img, layout, {10, 8})));  // an outline, not a wall
+}
+
+}  // namespace
+}  // namespace coniectura::render
