@@ -25,3 +25,11 @@ endif()
 
 # The include directions of DESIGN.md, checked on the sources.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR})
+
+# The object database (assets/): well-formed closed meshes, reproduced byte for
+# byte by their generator.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+    add_test(NAME assets COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/assets_check.py
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
