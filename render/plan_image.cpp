@@ -173,7 +173,7 @@ struct Layout {
 Layout MakeLayout(const geom::FloorPlan &plan, const PlanImageOptions &o) {
     Layout l;
     l.bounds = PlanBounds(plan);
-    l.map.uLeftward = o.viewFromAbove && glm::determinant(plan.frame.axes) >= 0;
+    l.map.uLeftward = o.viewFromAbove && glm::determinant(plan.frame.axes) < 0;
     if (l.bounds.Empty()) return l;
     double titleH = o.title.empty() ? 0 : kTitleBand;
     double bandH = o.showScale || o.showAxes ? kBottomBand : 0;
@@ -183,9 +183,9 @@ Layout MakeLayout(const geom::FloorPlan &plan, const PlanImageOptions &o) {
     double s = std::min(avail.x / size.x, avail.y / size.y);
     glm::dvec2 topLeft = glm::dvec2(o.margin, o.margin + titleH) + (avail - size * s) / 2.0;
     l.map.pixelsPerMetre = s;
-    // The bounding box's top corner is (max.u or min.u, max.v); the origin follows from it.
+    // The bounding box's top corner is (max.u or min.u, min.v); the origin follows from it.
     double u0 = l.map.uLeftward ? l.bounds.max.x : l.bounds.min.x;
-    l.map.origin = topLeft - glm::dvec2(l.map.uLeftward ? -u0 : u0, -l.bounds.max.y) * s;
+    l.map.origin = topLeft - glm::dvec2(l.map.uLeftward ? -u0 : u0, l.bounds.min.y) * s;
     l.bandTop = topLeft.y + size.y * s;
     return l;
 }
@@ -202,7 +202,7 @@ struct Painter {
 
     glm::dvec2 P(glm::dvec2 uv) const { return l.map.Pixel(uv); }
     // A plan direction in pixel space (unit length kept).
-    glm::dvec2 D(glm::dvec2 dir) const { return {l.map.uLeftward ? -dir.x : dir.x, -dir.y}; }
+    glm::dvec2 D(glm::dvec2 dir) const { return {l.map.uLeftward ? -dir.x : dir.x, dir.y}; }
 
     // The mask of `text` at `size`, noting the first failure.
     const PlanTextCache::Mask &Ink(std::string_view text, int size) {
@@ -324,7 +324,7 @@ struct Painter {
             bool street = c.b == geom::PlanConnection::kStreet;
             if (c.met || c.a < 0 || c.a >= rooms || (!street && (c.b < 0 || c.b >= rooms)))
                 continue;
-            glm::dvec2 a = centre(c.a), b = street ? glm::dvec2(a.x, l.bounds.min.y) : centre(c.b);
+            glm::dvec2 a = centre(c.a), b = street ? glm::dvec2(a.x, l.bounds.max.y) : centre(c.b);
             glm::dvec2 pa = P(a), pb = P(b), m = (pa + pb) / 2.0;
             canvas.Dashed(pa, pb, 1.5, 6, 4, red);
             canvas.Line(m - glm::dvec2(4), m + glm::dvec2(4), 2.0, red);
@@ -347,17 +347,20 @@ struct Painter {
     void Axes() {
         Rgb ink = ToRgb(o.ink);
         double right = o.width - o.margin;
-        glm::dvec2 origin(right - (l.map.uLeftward ? 10 : 30), l.bandTop + 26);
+        // The v arrow points down (to the front): its origin near the top of the band.
+        glm::dvec2 origin(right - (l.map.uLeftward ? 10 : 30), l.bandTop + 8);
         for (glm::dvec2 axis : {glm::dvec2(1, 0), glm::dvec2(0, 1)}) {
             glm::dvec2 dir = D(axis), side(-dir.y, dir.x), tip = origin + dir * 18.0;
             canvas.Line(origin, tip, 1.0, ink);
             canvas.Line(tip, tip - dir * 5.0 + side * 3.0, 1.0, ink);
             canvas.Line(tip, tip - dir * 5.0 - side * 3.0, 1.0, ink);
         }
-        // "u" beyond the u arrow's tip, "v" beside the v arrow's.
-        Text(origin.x + (l.map.uLeftward ? -22 : 22), origin.y - 6, "u", kSmallText,
+        // "u" beyond the u arrow's tip, "v" beside the v arrow's, each centred on its line.
+        Text(origin.x + (l.map.uLeftward ? -22 : 22),
+             origin.y - Ink("u", kSmallText).height / 2.0, "u", kSmallText,
              l.map.uLeftward ? TextAlign::Right : TextAlign::Left);
-        Text(origin.x + 4, origin.y - 22, "v", kSmallText, TextAlign::Left);
+        Text(origin.x + 4, origin.y + 18 - Ink("v", kSmallText).height / 2.0, "v", kSmallText,
+             TextAlign::Left);
     }
 };
 

@@ -6,8 +6,8 @@
 // a curtain's dashed line, a window's thin double line), unmet connections as red dashed
 // lines with a cross, a scale bar of a round length and u/v arrows.
 //
-// Orientation as in plan_svg.h: the front (v = min) at the bottom, v upwards; seen from
-// above (viewFromAbove), u grows to the left for a right-handed plan frame and to the right
+// Orientation as in plan_svg.h: the front (v = max) at the bottom, v downwards; seen from
+// above (viewFromAbove), u grows to the right for a right-handed plan frame and to the left
 // for a left-handed one; a u–v chart (viewFromAbove = false) has u to the right.
 
 #include <glm/glm.hpp>
@@ -53,7 +53,7 @@ struct PlanImageLayout {
     glm::dvec2 origin{0.0};  // the pixel position of plan point (u, v) = (0, 0)
 
     glm::dvec2 Pixel(glm::dvec2 uv) const {
-        return origin + glm::dvec2(uLeftward ? -uv.x : uv.x, -uv.y) * pixelsPerMetre;
+        return origin + glm::dvec2(uLeftward ? -uv.x : uv.x, uv.y) * pixelsPerMetre;
     }
 };
 

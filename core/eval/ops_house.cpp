@@ -407,7 +407,7 @@ void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
     if (cur.demands) demands = *cur.demands;
     if (opensHouse && cur.connects) {
         for (const Connection &k : *cur.connects) {
-            if (k.b < 0) demands.push_back({k.a, 2, false});  // the street is in front
+            if (k.b < 0) demands.push_back({k.a, 2, true});  // the street: in front, z = max
         }
     }
     PackOrderRequest req;
@@ -573,7 +573,8 @@ void Run::OpAlongEdges(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) 
     const int p0 = flat == 0 ? 1 : 0, p1 = flat == 2 ? 1 : 2;
     const double w = cur.scope.size[p0] - 2 * inset, h = cur.scope.size[p1] - 2 * inset;
     if (w < -kEps || h < -kEps) return;  // the inset leaves no edge
-    // Front edge first, then right, back and left; corners once.
+    // From the scope's origin along x, then along z, back along x and z:
+    // clockwise seen from above (y up); corners once.
     const glm::dvec2 corners[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
     std::vector<glm::dvec2> points;
     for (int e = 0; e < 4; ++e) {
@@ -667,7 +668,7 @@ void Run::FinishHouse(const FileLoc &loc) {
         for (int ra : as) {
             for (int rb : bs) {
                 if (ra == rb) continue;
-                double len = rb < 0 ? -plan.rooms[ra].min.y : Contact(plan.rooms[ra], plan.rooms[rb]);
+                double len = rb < 0 ? plan.rooms[ra].max.y : Contact(plan.rooms[ra], plan.rooms[rb]);
                 if (len > best + kEps) best = len, pc.a = ra, pc.b = rb;
             }
         }

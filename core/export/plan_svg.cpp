@@ -181,7 +181,7 @@ struct View {
 
     glm::dvec2 operator()(glm::dvec2 uv) const {
         double du = uLeftward ? bounds.max.x - uv.x : uv.x - bounds.min.x;
-        return topLeft + glm::dvec2(du, bounds.max.y - uv.y) * scale;
+        return topLeft + glm::dvec2(du, uv.y - bounds.min.y) * scale;
     }
 };
 
@@ -359,7 +359,7 @@ void AppendUnmet(std::string &svg, const geom::FloorPlan &plan, const View &view
         if (c.met || c.a < 0 || c.a >= rooms || (!street && (c.b < 0 || c.b >= rooms))) continue;
         glm::dvec2 a = centre(c.a);
         // The street lies in front of the house: the front edge straight below the room.
-        glm::dvec2 b = street ? glm::dvec2(a.x, bounds.min.y) : centre(c.b);
+        glm::dvec2 b = street ? glm::dvec2(a.x, bounds.max.y) : centre(c.b);
         glm::dvec2 pa = view(a), pb = view(b), m = (pa + pb) / 2.0;
         body += "<g class=\"unmet\" data-declared=\"" + Escape(c.declared) + "\" data-from=\"" +
                 Escape(plan.rooms[c.a].key) + "\" data-to=\"" +
@@ -398,7 +398,7 @@ void AppendAxes(std::string &svg, const View &view, glm::dvec2 origin, const Pla
         glm::dvec2 dir;
         const char *name;
     };
-    for (Axis a : {Axis{{view.uLeftward ? -1.0 : 1.0, 0.0}, "u"}, Axis{{0.0, -1.0}, "v"}}) {
+    for (Axis a : {Axis{{view.uLeftward ? -1.0 : 1.0, 0.0}, "u"}, Axis{{0.0, 1.0}, "v"}}) {
         glm::dvec2 tip = origin + a.dir * kLength, side(-a.dir.y, a.dir.x);
         svg += "<path d=\"M" + Point(origin) + " L" + Point(tip) + " M" +
                Point(tip - a.dir * 5.0 + side * 3.0) + " L" + Point(tip) + " L" +
@@ -422,7 +422,7 @@ std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
 
     View view;
     view.bounds = bounds;
-    view.uLeftward = o.viewFromAbove && glm::determinant(plan.frame.axes) >= 0;
+    view.uLeftward = o.viewFromAbove && glm::determinant(plan.frame.axes) < 0;
     view.scale = o.pixelsPerMetre > 0
                      ? o.pixelsPerMetre
                      : std::max(o.targetWidth - 2 * margin, 1.0) / std::max(size.x, 1e-3);
@@ -441,7 +441,7 @@ std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
            "\" font-family=\"DejaVu Sans, Verdana, sans-serif\">\n";
     if (!o.title.empty()) svg += "<title>" + Escape(o.title) + "</title>\n";
     svg += "<desc>Floor plan, 1 m = " + Num(view.scale) +
-           " units. The front (v = min) is at the bottom, v grows upwards; u grows to the " +
+           " units. The front (v = max) is at the bottom, v grows downwards; u grows to the " +
            (view.uLeftward ? "left" : "right") +
            (o.viewFromAbove ? " (seen from above)." : " (a u-v chart).") + "</desc>\n";
     svg += "<rect class=\"background\" width=\"" + Num(width) + "\" height=\"" + Num(height) +
@@ -458,8 +458,9 @@ std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
         double bandTop = view.topLeft.y + planH;
         if (o.showScale) AppendScale(svg, size.x, view.scale, {margin, bandTop + 18}, o);
         if (o.showAxes) {
+            // The v arrow points down (to the front): its origin at the top of the band.
             double x = width - margin - (view.uLeftward ? 8.0 : 38.0);
-            AppendAxes(svg, view, {x, bandTop + 34}, o);
+            AppendAxes(svg, view, {x, bandTop + 6}, o);
         }
     }
     svg += "</svg>\n";

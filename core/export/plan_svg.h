@@ -2,12 +2,12 @@
 
 // A house's floor plan (core/geom/floor_plan.h) as a standalone SVG 1.1 drawing.
 //
-// Orientation: the house front (v = min) is at the bottom, v grows upwards. With
-// viewFromAbove (the default) the drawing is the plan seen from above, never a mirror
-// image: for a right-handed plan frame (det(axes) > 0, the usual case) u then grows to the
-// LEFT, for a left-handed one to the right — the picture render's View::Top shows of the
-// same house when its front faces +z. viewFromAbove = false draws a u–v chart instead (u to
-// the right whatever the frame), which mirrors a right-handed house.
+// Orientation: the house front (v = max, where the street is) is at the bottom, v grows
+// downwards. With viewFromAbove (the default) the drawing is the plan seen from above,
+// never a mirror image: for a right-handed plan frame (det(axes) > 0, the usual case) u
+// grows to the right, for a left-handed one to the left — what the renderer's View::Top
+// shows of the same house. viewFromAbove = false draws a u–v chart instead (u to the
+// right whatever the frame), which mirrors a left-handed house.
 //
 // Contents, back to front, each in a group of its own:
 //   <g class="room" data-key data-label>  per room: its rectangle (to the wall centre lines),

@@ -47,6 +47,15 @@ size_t Utf8Length(std::string_view s, size_t i) {
 
 // Appends `s` escaped for an XML attribute value delimited by `quote`.
 void AppendEscaped(std::string &out, std::string_view s, char quote) {
+    // Coordinate lists, most of a document, need nothing: copied whole.
+    if (std::all_of(s.begin(), s.end(), [](char ch) {
+            unsigned char c = static_cast<unsigned char>(ch);
+            return c >= 0x20 && c < 0x80 && c != '&' && c != '<' && c != '>' && c != '"' &&
+                   c != '\'';
+        })) {
+        out += s;
+        return;
+    }
     for (size_t i = 0; i < s.size();) {
         unsigned char c = static_cast<unsigned char>(s[i]);
         if (c >= 0x80) {

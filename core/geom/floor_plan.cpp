@@ -86,11 +86,11 @@ std::vector<Box> SnappedRooms(const std::vector<PlanRoom> &rooms) {
     return boxes;
 }
 
-// The front of the house: the smallest v of all rooms (+inf without rooms).
+// The front of the house: the largest v of all rooms (-inf without rooms).
 double FrontV(const std::vector<Box> &boxes) {
-    double front = INFINITY;
+    double front = -INFINITY;
     for (const Box &b : boxes)
-        if (b.valid) front = std::min(front, b.v0);
+        if (b.valid) front = std::max(front, b.v1);
     return front;
 }
 
@@ -313,9 +313,9 @@ bool CutConnection(FloorPlan &plan, double frontV, int index) {
 bool OnSide(const WallSegment &w, int room, const Box &b, int side) {
     if (!OutsideOf(w, room)) return false;
     switch (side) {
-    case 0: return w.a.y == b.v0 && w.b.y == b.v0;
+    case 0: return w.a.y == b.v1 && w.b.y == b.v1;
     case 1: return w.a.x == b.u1 && w.b.x == b.u1;
-    case 2: return w.a.y == b.v1 && w.b.y == b.v1;
+    case 2: return w.a.y == b.v0 && w.b.y == b.v0;
     case 3: return w.a.x == b.u0 && w.b.x == b.u0;
     default: return false;
     }

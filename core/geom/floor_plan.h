@@ -5,6 +5,9 @@
 // the unique wall segments with their openings. Plan coordinates are metres
 // in the house's frame: u along the frame's x axis, v along its z axis; the
 // frame's y axis is up. Rooms are measured to the centre lines of their walls.
+// The front of the house, where the street is, is its v = max side: the side
+// the frame's z axis points to, the front of any shape in the rule language
+// (a lot's first edge).
 
 #include <cstdint>
 #include <string>
@@ -58,7 +61,7 @@ struct PlanConnection {
 // A window asked for by a room, on the outside wall of one of its sides.
 struct PlanWindow {
     int room = -1;
-    int side = 0;  // 0: v = min (the front), 1: u = max, 2: v = max, 3: u = min
+    int side = 0;  // 0: v = max (the front), 1: u = max, 2: v = min (the back), 3: u = min
     double width = 1.0, height = 1.0, sill = 1.0;
     // Filled by BuildWalls:
     bool placed = false;
@@ -103,7 +106,7 @@ struct FloorPlan {
 // sides (a shared wall is built once). Heights are the taller of the two
 // rooms. Then cuts, for each connection, an opening in the middle of the
 // longest segment the two rooms share (for the street: the room's longest
-// outside segment, preferring the front, v = min side); a connection with no
+// outside segment, preferring the front, v = max side); a connection with no
 // shared segment long enough keeps met = false. Windows go in the middle of
 // the longest outside segment on their side. Rooms must not overlap.
 //

@@ -17,7 +17,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iterator>
+#include <unordered_map>
 #include <utility>
 
 #include "core/geom/floor_plan.h"
@@ -94,9 +96,7 @@ Poly2 Canonical(const Polygon &piece) {
 }
 
 // The wall face minus the openings, as hole-free convex pieces in (s, h).
-std::vector<Poly2> FacePieces(const Rect2 &face, const std::vector<Rect2> &openings) {
-    if (openings.empty())
-        return {{{face.s0, face.h0}, {face.s1, face.h0}, {face.s1, face.h1}, {face.s0, face.h1}}};
+std::vector<Poly2> CutFace(const Rect2 &face, const std::vector<Rect2> &openings) {
     std::vector<Polygon> holes;
     for (const Rect2 &r : openings) holes.push_back(ToCgal(r));
     PolygonSet cut;
@@ -113,6 +113,45 @@ std::vector<Poly2> FacePieces(const Rect2 &face, const std::vector<Rect2> &openi
     std::sort(pieces.begin(), pieces.end(), [](const Poly2 &x, const Poly2 &y) {
         return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), LexLess);
     });
+    return pieces;
+}
+
+// The same cut, remembered: hypotheses of one study repeat the same walls
+// (rooms of the same sizes, doors in the same places), and the boolean
+// difference and decomposition are most of a house's cost. Keyed by the
+// exact bits of the face and openings in the wall's own coordinates, so a
+// remembered cut is exactly the one computed; one table per thread, emptied
+// when it grows past kMaxCuts.
+struct CutKey {
+    std::vector<double> bits;
+    bool operator==(const CutKey &) const = default;
+};
+struct CutKeyHash {
+    size_t operator()(const CutKey &k) const {
+        uint64_t h = 0x9E3779B97F4A7C15ull;
+        for (double d : k.bits) {
+            uint64_t u;
+            std::memcpy(&u, &d, sizeof u);
+            h = (h ^ u) * 0x100000001B3ull;
+            h ^= h >> 29;
+        }
+        return static_cast<size_t>(h);
+    }
+};
+constexpr size_t kMaxCuts = 1 << 14;
+
+std::vector<Poly2> FacePieces(const Rect2 &face, const std::vector<Rect2> &openings) {
+    if (openings.empty())
+        return {{{face.s0, face.h0}, {face.s1, face.h0}, {face.s1, face.h1}, {face.s0, face.h1}}};
+    CutKey key;
+    key.bits = {face.s0, face.h0, face.s1, face.h1};
+    for (const Rect2 &r : openings) key.bits.insert(key.bits.end(), {r.s0, r.h0, r.s1, r.h1});
+    thread_local std::unordered_map<CutKey, std::vector<Poly2>, CutKeyHash> cuts;
+    auto it = cuts.find(key);
+    if (it != cuts.end()) return it->second;
+    std::vector<Poly2> pieces = CutFace(face, openings);
+    if (cuts.size() >= kMaxCuts) cuts.clear();
+    cuts.emplace(std::move(key), pieces);
     return pieces;
 }
 

@@ -368,28 +368,46 @@ size_t AppendMesh(const Scope &scope, const Geometry &g, Mesh &mesh) {
         return 2;
     }
     if (g.kind == Geometry::Kind::Faces && !g.faces->triangles.empty()) {
-        // Pre-triangulated faces: place the vertices, take each face's normal
-        // from its placed vertices (non-uniform scopes change normals).
+        // Pre-triangulated faces (assets, placed many times): place the
+        // vertices, take each face's normal from its placed vertices
+        // (non-uniform scopes change normals). The buffers grow once per
+        // leaf and are filled in place: a house places thousands of column
+        // triangles.
         const FaceSet &set = *g.faces;
+        size_t vertexCount = 0, indexCount = 0;
+        for (size_t f = 0; f < set.faces.size(); ++f) {
+            if (set.triangles[f].empty()) continue;
+            vertexCount += set.faces[f].size();
+            indexCount += 3 * set.triangles[f].size();
+        }
+        const glm::dmat3 place(scope.axes[0] * scope.size.x, scope.axes[1] * scope.size.y,
+                               scope.axes[2] * scope.size.z);
+        size_t v = mesh.positions.size(), i = mesh.indices.size();
+        mesh.positions.resize(v + vertexCount);
+        mesh.normals.resize(v + vertexCount);
+        mesh.indices.resize(i + indexCount);
         for (size_t f = 0; f < set.faces.size(); ++f) {
             const auto &face = set.faces[f];
             const auto &tris = set.triangles[f];
             if (tris.empty()) continue;
-            uint32_t base = static_cast<uint32_t>(mesh.positions.size());
-            dvec3 n(0);
-            dvec3 first = Corner(scope, face[0].x, face[0].y, face[0].z), prev = first;
-            for (size_t i = 0; i < face.size(); ++i) {
-                dvec3 p = i == 0 ? first : Corner(scope, face[i].x, face[i].y, face[i].z);
-                if (i > 0) n += glm::cross(prev - first, p - first);
+            const uint32_t base = static_cast<uint32_t>(v);
+            dvec3 n(0), first = scope.origin + place * face[0], prev = first;
+            mesh.positions[v] = glm::vec3(first);
+            for (size_t k = 1; k < face.size(); ++k) {
+                dvec3 p = scope.origin + place * face[k];
+                n += glm::cross(prev - first, p - first);
                 prev = p;
-                mesh.positions.emplace_back(p);
+                mesh.positions[v + k] = glm::vec3(p);
             }
             double len = glm::length(n);
             glm::vec3 nf = len > 0 ? glm::vec3(n / len) : glm::vec3(scope.axes[1]);
-            mesh.normals.insert(mesh.normals.end(), face.size(), nf);
+            std::fill_n(mesh.normals.begin() + static_cast<ptrdiff_t>(v), face.size(), nf);
             for (const auto &t : tris) {
-                mesh.indices.insert(mesh.indices.end(), {base + t[0], base + t[1], base + t[2]});
+                mesh.indices[i++] = base + t[0];
+                mesh.indices[i++] = base + t[1];
+                mesh.indices[i++] = base + t[2];
             }
+            v += face.size();
             triangles += tris.size();
         }
         return triangles;

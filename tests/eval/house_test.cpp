@@ -366,15 +366,16 @@ TEST(HouseLayout, SkeletonsKeepTheKnownPlanAndVaryTheFacade) {
         EXPECT_NEAR((triclinium->min.x + triclinium->max.x) / 2, axis, kEps);
         EXPECT_LT(peristyle->min.x, axis);
         EXPECT_GT(peristyle->max.x, axis);
-        EXPECT_LT(atrium->min.y, peristyle->min.y);
-        EXPECT_LT(peristyle->min.y, triclinium->min.y);
+        // From the street (v = max) inwards: atrium, peristyle, triclinium.
+        EXPECT_GT(atrium->min.y, peristyle->min.y);
+        EXPECT_GT(peristyle->min.y, triclinium->min.y);
 
-        // Six service rooms on the peristyle's north side (u below it).
+        // Six service rooms on the peristyle's north side (u beyond it).
         int service = 0, shops = 0;
         for (const geom::PlanRoom &room : plan.rooms) {
             if (room.key.find("/ServiceWing/") != std::string::npos) {
                 ++service;
-                EXPECT_LE(room.max.x, peristyle->min.x + kEps) << room.key;
+                EXPECT_GE(room.min.x, peristyle->max.x - kEps) << room.key;
             }
             if (room.label == "Taberna") ++shops;
         }

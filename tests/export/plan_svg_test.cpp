@@ -188,12 +188,13 @@ double Number(const Node &n, const std::string &attr) {
 
 // --- A small house, walls built by hand -------------------------------------------------
 //
-//   v=12 +------------------------+      Atrium: window in the back wall
+//   v=0  +------------------------+      Atrium: window in the back wall (v = min)
 //        |         Atrium         |
-//   v=4  +--curtain--+passage+--door--+
-//        | A&B<1>    | Fauces| Taberna|  Taberna: window in the front wall
-//   v=0  +-----------+-door--+--------+
+//   v=8  +--curtain--+passage+--door--+
+//        | A&B<1>    | Fauces| Taberna|  Taberna: window in the front wall (v = max)
+//   v=12 +-----------+-door--+--------+
 //        u=0         4       6        10
+//                      street
 // Six connections, two of them not met (Taberna to the street, Cubiculum to Fauces).
 
 geom::FloorPlan SmallHouse() {
@@ -203,10 +204,10 @@ geom::FloorPlan SmallHouse() {
     auto room = [&](const char *key, const char *label, glm::dvec2 lo, glm::dvec2 hi) {
         plan.rooms.push_back({key, label, lo, hi, 4.0});
     };
-    room("House/Fauces", "Fauces", {4, 0}, {6, 4});
-    room("House/Atrium", "Atrium", {0, 4}, {10, 12});
-    room("House/Cubiculum&<1>", "A&B<1>", {0, 0}, {4, 4});
-    room("House/Taberna", "Taberna", {6, 0}, {10, 4});
+    room("House/Fauces", "Fauces", {4, 8}, {6, 12});
+    room("House/Atrium", "Atrium", {0, 0}, {10, 8});
+    room("House/Cubiculum&<1>", "A&B<1>", {0, 8}, {4, 12});
+    room("House/Taberna", "Taberna", {6, 8}, {10, 12});
     auto connect = [&](int a, int b, OpeningKind kind, bool met, int wall, const char *declared) {
         geom::PlanConnection c;
         c.a = a, c.b = b, c.kind = kind, c.met = met, c.wall = wall, c.declared = declared;
@@ -219,8 +220,8 @@ geom::FloorPlan SmallHouse() {
     connect(3, 1, OpeningKind::Door, true, 10, "connect(Taberna, Atrium)");
     connect(3, street, OpeningKind::Door, false, -1, "connect(Taberna, street)");
     connect(2, 0, OpeningKind::Door, false, -1, "connect(Cubiculum, Fauces)");
-    plan.windows.push_back({1, 2, 1.0, 1.0, 1.2, true, 5, {5, 12}});
-    plan.windows.push_back({3, 0, 1.0, 1.0, 1.2, true, 2, {8, 0}});
+    plan.windows.push_back({1, 2, 1.0, 1.0, 1.2, true, 5, {5, 0}});
+    plan.windows.push_back({3, 0, 1.0, 1.0, 1.2, true, 2, {8, 12}});
 
     auto wall = [&](glm::dvec2 a, glm::dvec2 b, int left, int right) {
         plan.walls.push_back({a, b, left, right, 0.45, 4.0, {}});
@@ -234,20 +235,21 @@ geom::FloorPlan SmallHouse() {
         o.top = window >= 0 ? 2.2 : 2.1, o.bottom = window >= 0 ? 1.2 : 0.0;
         return o;
     };
-    // Walls 1, 2, 5 and 8–10 carry the openings; the comments number the others.
-    wall({0, 0}, {4, 0}, 2, -1);  // 0
-    wall({4, 0}, {6, 0}, 0, -1)->push_back(opening(0.55, 1.45, OpeningKind::Door, 0, -1, true));
-    wall({6, 0}, {10, 0}, 3, -1)->push_back(opening(1.5, 2.5, OpeningKind::Door, -1, 1, false));
-    wall({10, 0}, {10, 4}, 3, -1);   // 3
-    wall({10, 4}, {10, 12}, 1, -1);  // 4
-    wall({10, 12}, {0, 12}, 1, -1)->push_back(opening(4.5, 5.5, OpeningKind::Door, -1, 0, false));
-    wall({0, 12}, {0, 4}, 1, -1);  // 6
-    wall({0, 4}, {0, 0}, 2, -1);   // 7
-    wall({0, 4}, {4, 4}, 1, 2)->push_back(opening(1.2, 2.8, OpeningKind::Curtain, 2, -1, false));
-    wall({4, 4}, {6, 4}, 1, 0)->push_back(opening(0.1, 1.9, OpeningKind::Passage, 1, -1, false));
-    wall({6, 4}, {10, 4}, 1, 3)->push_back(opening(1.5, 2.4, OpeningKind::Door, 3, -1, false));
-    wall({4, 0}, {4, 4}, 2, 0);  // 11
-    wall({6, 0}, {6, 4}, 0, 3);  // 12
+    // Walls 1, 2, 5 and 8–10 carry the openings; the comments number the others. Left of
+    // a→b is the side of (−dv, du): the street door's wall (1) has Fauces on its right.
+    wall({0, 12}, {4, 12}, -1, 2);  // 0
+    wall({4, 12}, {6, 12}, -1, 0)->push_back(opening(0.55, 1.45, OpeningKind::Door, 0, -1, true));
+    wall({6, 12}, {10, 12}, -1, 3)->push_back(opening(1.5, 2.5, OpeningKind::Door, -1, 1, false));
+    wall({10, 12}, {10, 8}, -1, 3);  // 3
+    wall({10, 8}, {10, 0}, -1, 1);   // 4
+    wall({10, 0}, {0, 0}, -1, 1)->push_back(opening(4.5, 5.5, OpeningKind::Door, -1, 0, false));
+    wall({0, 0}, {0, 8}, -1, 1);   // 6
+    wall({0, 8}, {0, 12}, -1, 2);  // 7
+    wall({0, 8}, {4, 8}, 2, 1)->push_back(opening(1.2, 2.8, OpeningKind::Curtain, 2, -1, false));
+    wall({4, 8}, {6, 8}, 0, 1)->push_back(opening(0.1, 1.9, OpeningKind::Passage, 1, -1, false));
+    wall({6, 8}, {10, 8}, 3, 1)->push_back(opening(1.5, 2.4, OpeningKind::Door, 3, -1, false));
+    wall({4, 12}, {4, 8}, 0, 2);  // 11
+    wall({6, 12}, {6, 8}, 3, 0);  // 12
     return plan;
 }
 
@@ -332,23 +334,49 @@ TEST(PlanSvg, OpeningMarksByKind) {
 }
 
 TEST(PlanSvg, StreetDoorSwingsIntoItsRoom) {
-    PlanSvgOptions o;
-    o.pixelsPerMetre = 50;
-    Node svg = Parse(PlanSvg(SmallHouse(), o));
-    const Node *fauces = RectOf(RoomByKey(svg, "House/Fauces"));
-    ASSERT_TRUE(fauces);
-    double top = Number(*fauces, "y"), bottom = top + Number(*fauces, "height");
-    for (const Node *door : svg.WithClass("door")) {
-        if (door->Attr("data-connection") != "0") continue;
-        // "M hinge L tip A …": the leaf's tip is 0.9 m (45 units) above the front wall.
-        std::istringstream d(door->Named("path")[0]->Attr("d"));
-        char m, l, comma;
-        double hx, hy, tx, ty;
-        d >> m >> hx >> comma >> hy >> l >> tx >> comma >> ty;
-        EXPECT_NEAR(hy, bottom, 0.01);
-        EXPECT_NEAR(hy - ty, 45.0, 1e-9);
-        EXPECT_GT(ty, top);
-        EXPECT_DOUBLE_EQ(hx, tx);
+    // The street door is in Fauces' front wall (v = 12, the bottom edge of its rectangle),
+    // hinged 0.55 m along the wall from u = 4. Seen from above, u = 4 is Fauces' left edge
+    // for a right-handed frame and its right edge for a left-handed one.
+    for (bool rightHanded : {true, false}) {
+        SCOPED_TRACE(rightHanded ? "right-handed" : "left-handed");
+        geom::FloorPlan plan = SmallHouse();
+        if (!rightHanded) plan.frame.axes[2] = -plan.frame.axes[2];
+        PlanSvgOptions o;
+        o.pixelsPerMetre = 50;
+        Node svg = Parse(PlanSvg(plan, o));
+        const Node *fauces = RectOf(RoomByKey(svg, "House/Fauces"));
+        ASSERT_TRUE(fauces);
+        double left = Number(*fauces, "x"), right = left + Number(*fauces, "width");
+        double top = Number(*fauces, "y"), bottom = top + Number(*fauces, "height");
+        EXPECT_NEAR(bottom, 16 + 12.225 * 50, 0.01);  // the margin, then v from −0.225
+        int doors = 0;
+        for (const Node *door : svg.WithClass("door")) {
+            if (door->Attr("data-connection") != "0") continue;
+            ++doors;
+            // "M hinge L tip A r,r 0 0 sweep shut": the leaf's tip is 0.9 m (45 units) above
+            // the front wall, inside the room, and the swing ends at the other jamb.
+            std::istringstream d(door->Named("path")[0]->Attr("d"));
+            char m, l, a, comma;
+            double hx, hy, tx, ty, rx, ry, rotation, sx, sy;
+            int large, sweep;
+            d >> m >> hx >> comma >> hy >> l >> tx >> comma >> ty >> a >> rx >> comma >> ry >>
+                rotation >> large >> sweep >> sx >> comma >> sy;
+            ASSERT_FALSE(d.fail()) << d.str();
+            EXPECT_NEAR(hx, rightHanded ? left + 27.5 : right - 27.5, 0.01);
+            EXPECT_NEAR(hy, bottom, 0.01);
+            EXPECT_DOUBLE_EQ(hx, tx);
+            EXPECT_NEAR(hy - ty, 45.0, 1e-9);
+            EXPECT_GT(ty, top);
+            EXPECT_EQ(rx, 45.0);
+            EXPECT_EQ(ry, 45.0);
+            EXPECT_NEAR(sx - hx, rightHanded ? 45.0 : -45.0, 1e-9);
+            EXPECT_DOUBLE_EQ(sy, hy);
+            // The short quarter through the room: clockwise on the page (sweep 1) from the
+            // tip above the hinge to a jamb on its right; anticlockwise to one on its left.
+            EXPECT_EQ(large, 0);
+            EXPECT_EQ(sweep, rightHanded ? 1 : 0);
+        }
+        EXPECT_EQ(doors, 1);
     }
 }
 
@@ -376,28 +404,102 @@ TEST(PlanSvg, EscapesTextForXml) {
               "connect(A&B<1>, Fauces)\t\xEF\xBF\xBD\xEF\xBF\xBD");
 }
 
+// The page position of the arrows' common origin and the unit directions of the u and v
+// arrows ("M origin L tip M … L tip L …", u first).
+struct Arrows {
+    glm::dvec2 origin, u, v;
+};
+
+Arrows AxesOf(const Node &svg) {
+    std::vector<const Node *> axes = svg.WithClass("axes");
+    EXPECT_EQ(axes.size(), 1u);
+    Arrows out{};
+    if (axes.size() != 1) return out;
+    std::vector<const Node *> paths = axes[0]->Named("path");
+    EXPECT_EQ(paths.size(), 2u);
+    for (size_t i = 0; i < paths.size() && i < 2; ++i) {
+        std::istringstream d(paths[i]->Attr("d"));
+        char m, l, comma;
+        glm::dvec2 from, tip;
+        d >> m >> from.x >> comma >> from.y >> l >> tip.x >> comma >> tip.y;
+        EXPECT_FALSE(d.fail()) << d.str();
+        out.origin = from;
+        (i == 0 ? out.u : out.v) = glm::normalize(tip - from);
+    }
+    return out;
+}
+
 TEST(PlanSvg, FrontAtTheBottomSeenFromAbove) {
     geom::FloorPlan plan = SmallHouse();
     auto rect = [](const Node &svg, const char *key) { return RectOf(RoomByKey(svg, key)); };
-    Node above = Parse(PlanSvg(plan));
-    // The front rooms (v < 4) are below the atrium: larger y on the page.
-    EXPECT_GT(Number(*rect(above, "House/Fauces"), "y"), Number(*rect(above, "House/Atrium"), "y"));
-    // A right-handed frame seen from above puts u = 0 on the right.
-    EXPECT_GT(Number(*rect(above, "House/Cubiculum&<1>"), "x"),
-              Number(*rect(above, "House/Taberna"), "x"));
+    auto y = [&](const Node &svg, const char *key) { return Number(*rect(svg, key), "y"); };
+    auto x = [&](const Node &svg, const char *key) { return Number(*rect(svg, key), "x"); };
+    PlanSvgOptions o;
+    o.pixelsPerMetre = 50;
+    Node above = Parse(PlanSvg(plan, o));
+    // The front rooms (v > 8) are below the atrium: larger y on the page, v growing
+    // downwards from the back (v = −0.225 at the top margin) to the front (v = 12.225).
+    EXPECT_GT(y(above, "House/Fauces"), y(above, "House/Atrium"));
+    EXPECT_NEAR(y(above, "House/Atrium"), 16 + 0.225 * 50, 0.01);
+    EXPECT_NEAR(y(above, "House/Fauces"), 16 + 8.225 * 50, 0.01);
+    // A right-handed frame seen from above puts u = 0 on the left.
+    EXPECT_LT(x(above, "House/Cubiculum&<1>"), x(above, "House/Taberna"));
+    EXPECT_NEAR(x(above, "House/Cubiculum&<1>"), 16 + 0.225 * 50, 0.01);
+    EXPECT_NEAR(x(above, "House/Taberna"), 16 + 6.225 * 50, 0.01);
+    Arrows arrows = AxesOf(above);
+    EXPECT_EQ(arrows.u, glm::dvec2(1, 0));
+    EXPECT_EQ(arrows.v, glm::dvec2(0, 1));
+    // Arrows and letters in the 40-unit band under the plan, above the bottom margin: the
+    // v arrow (22 units) runs down from the origin, and each letter's baseline (y + 0.35 em
+    // of 11 units) leaves room above it for a lowercase letter.
+    const double bandTop = 16 + 12.45 * 50, bandBottom = bandTop + 40;
+    EXPECT_NEAR(Number(above, "height"), bandBottom + 16, 0.01);
+    EXPECT_GT(arrows.origin.y - 3, bandTop);  // the u arrow's head, 3 units either side
+    EXPECT_LT(arrows.origin.y + 22, bandBottom);
+    for (const Node *letter : above.WithClass("axes")[0]->Named("text")) {
+        double baseline = Number(*letter, "y") + 0.35 * 11;
+        EXPECT_GT(baseline - 8, bandTop) << letter->text;
+        EXPECT_LT(baseline, bandBottom) << letter->text;
+    }
+    EXPECT_NE(above.Named("desc")[0]->text.find("front (v = max) is at the bottom, v grows "
+                                                "downwards; u grows to the right (seen from above)"),
+              std::string::npos);
 
-    PlanSvgOptions chart;
+    // The unmet street connection runs from Taberna's centre (8, 10) straight down to the
+    // front edge of the drawing (v = 12.225).
+    const Node *street = above.WithClass("unmet")[0];
+    ASSERT_EQ(street->Attr("data-to"), "street");
+    const Node *line = street->Named("line")[0];
+    EXPECT_NEAR(Number(*line, "x1"), 16 + 8.225 * 50, 0.01);
+    EXPECT_NEAR(Number(*line, "x2"), 16 + 8.225 * 50, 0.01);
+    EXPECT_NEAR(Number(*line, "y1"), 16 + 10.225 * 50, 0.01);
+    EXPECT_NEAR(Number(*line, "y2"), 16 + 12.45 * 50, 0.01);
+
+    PlanSvgOptions chart = o;
     chart.viewFromAbove = false;
     Node uv = Parse(PlanSvg(plan, chart));
-    EXPECT_LT(Number(*rect(uv, "House/Cubiculum&<1>"), "x"),
-              Number(*rect(uv, "House/Taberna"), "x"));
-    EXPECT_GT(Number(*rect(uv, "House/Fauces"), "y"), Number(*rect(uv, "House/Atrium"), "y"));
+    EXPECT_LT(x(uv, "House/Cubiculum&<1>"), x(uv, "House/Taberna"));
+    EXPECT_GT(y(uv, "House/Fauces"), y(uv, "House/Atrium"));
+    arrows = AxesOf(uv);
+    EXPECT_EQ(arrows.u, glm::dvec2(1, 0));
+    EXPECT_EQ(arrows.v, glm::dvec2(0, 1));
 
-    // A left-handed frame (v along world −z) seen from above has u growing to the right.
+    // A left-handed frame (v along world −z) seen from above has u growing to the left, the
+    // front still at the bottom; its u–v chart keeps u to the right.
     plan.frame.axes[2] = -plan.frame.axes[2];
-    Node mirrored = Parse(PlanSvg(plan));
-    EXPECT_LT(Number(*rect(mirrored, "House/Cubiculum&<1>"), "x"),
-              Number(*rect(mirrored, "House/Taberna"), "x"));
+    Node mirrored = Parse(PlanSvg(plan, o));
+    EXPECT_GT(x(mirrored, "House/Cubiculum&<1>"), x(mirrored, "House/Taberna"));
+    EXPECT_NEAR(x(mirrored, "House/Cubiculum&<1>"), 16 + 6.225 * 50, 0.01);
+    EXPECT_NEAR(x(mirrored, "House/Taberna"), 16 + 0.225 * 50, 0.01);
+    EXPECT_NEAR(y(mirrored, "House/Fauces"), 16 + 8.225 * 50, 0.01);
+    arrows = AxesOf(mirrored);
+    EXPECT_EQ(arrows.u, glm::dvec2(-1, 0));
+    EXPECT_EQ(arrows.v, glm::dvec2(0, 1));
+    EXPECT_NE(mirrored.Named("desc")[0]->text.find("u grows to the left (seen from above)"),
+              std::string::npos);
+    Node mirroredChart = Parse(PlanSvg(plan, chart));
+    EXPECT_LT(x(mirroredChart, "House/Cubiculum&<1>"), x(mirroredChart, "House/Taberna"));
+    EXPECT_GT(y(mirroredChart, "House/Fauces"), y(mirroredChart, "House/Atrium"));
 }
 
 TEST(PlanSvg, ScaleAndSize) {

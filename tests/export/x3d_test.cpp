@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "core/base/file_util.h"
+#include "core/eval/compile.h"
+#include "core/eval/interpreter.h"
 #include "core/export/color.h"
 #include "tests/export/test_model.h"
 
@@ -687,13 +689,47 @@ CommandRun RunCommand(const std::string &cmd) {
 }
 
 // Models for the external checkers: the box, the colonnade, escaping, empty.
+// A house of the shipped domus rules: walls with openings, roofs, mosaics,
+// twenty Tuscan columns (cloned), windows and doors.
+geom::Model DomusModel() {
+    base::DiagnosticSink sink;
+    std::optional<eval::Program> p = eval::LoadProgram(
+        (testing::RepoRoot() / "rules/conimbriga/domus.cga").string(), sink);
+    EXPECT_TRUE(p) << sink.ToString();
+    if (!p) return {};
+    eval::InitialShape lot;
+    lot.name = "Lot";
+    lot.scope.size = glm::dvec3(40, 0, 60);
+    lot.geometry = geom::Geometry::MakeRect(1);
+    eval::DeriveOptions o;
+    o.seed = 3;
+    eval::DeriveResult r = eval::Interpreter(*p).Derive({lot}, o);
+    EXPECT_TRUE(r.ok) << r.failure.ToString();
+    return std::move(r.model);
+}
+
 std::vector<std::pair<std::string, geom::Model>> CheckerModels() {
     geom::Model nasty = MakeBoxModel();
     nasty.leaves[0].key = "Lot/\"A\"&'B'<C>\\D\tE\nF\x01G\xC3\xA9\xFFH";
     return {{"box.x3d", MakeBoxModel()},
             {"colonnade.x3d", MakeColonnadeModel()},
             {"nasty.x3d", nasty},
-            {"empty.x3d", geom::Model{}}};
+            {"empty.x3d", geom::Model{}},
+            {"domus.x3d", DomusModel()}};
+}
+
+// The house's twenty columns are one DEF'd Shape and nineteen USEs.
+TEST(X3d, HouseColumnsAreClonedOnce) {
+    geom::Model house = DomusModel();
+    size_t columns = 0;
+    for (const geom::Leaf &leaf : house.leaves) columns += leaf.asset == "assets/tuscan_column.obj";
+    ASSERT_GE(columns, 8u);
+    std::string doc = WriteX3d(house);
+    size_t defs = 0, uses = 0;
+    for (size_t at = 0; (at = doc.find("DEF=\"", at)) != std::string::npos; ++at) ++defs;
+    for (size_t at = 0; (at = doc.find("USE=\"", at)) != std::string::npos; ++at) ++uses;
+    EXPECT_GE(uses, columns - 1);
+    EXPECT_LT(defs, house.leaves.size() / 4);
 }
 
 TEST(X3d, XmllintFindsItWellFormed) {

@@ -250,14 +250,17 @@ TEST(FloorPlan, OpeningsShiftToTheNearestFreePlace) {
 }
 
 TEST(FloorPlan, StreetDoorGoesOnTheFront) {
-    // A narrow, deep room: its front (3 m) is shorter than its sides (8 m) but long enough.
+    // A narrow, deep room: its front (3 m, the v = max side) is shorter than its sides (8 m)
+    // but long enough; its back (v = min) is as long as the front and does not get the door.
     FloorPlan plan = Plan({Room(0, 0, 3, 8)});
     plan.connections = {Connect(0, PlanConnection::kStreet, 1.0)};
     BuildWalls(plan);
     ASSERT_TRUE(plan.connections[0].met);
     const WallSegment &w = plan.walls[plan.connections[0].wall];
-    EXPECT_EQ(w.a, dvec2(0, 0));
-    EXPECT_EQ(w.b, dvec2(3, 0));
+    EXPECT_EQ(w.a, dvec2(0, 8));
+    EXPECT_EQ(w.b, dvec2(3, 8));
+    EXPECT_EQ(w.left, kOut);  // the street beyond it, the room on its right (towards −v)
+    EXPECT_EQ(w.right, 0);
     ASSERT_EQ(w.openings.size(), 1u);
     EXPECT_TRUE(w.openings[0].exterior);
     EXPECT_EQ(w.openings[0].from, 1.0);
@@ -265,17 +268,18 @@ TEST(FloorPlan, StreetDoorGoesOnTheFront) {
 }
 
 TEST(FloorPlan, StreetDoorFallsBackToLongestOutsideWall) {
-    // The front is 1 m, too short for the door: the longest outside wall takes it (the two
-    // sides are equally long: the first in wall order). Room 1, behind room 0, is not on the
-    // front at all and gets its door on its longest outside wall (the back).
-    FloorPlan plan = Plan({Room(0, 0, 1, 8), Room(-6, 8, 6, 10)});
+    // Room 0's front (v = 10, the house's front) is 1 m, too short for the door: the longest
+    // outside wall takes it (the two sides are equally long: the first in wall order). Room
+    // 1, behind room 0, is not on the front at all and gets its door on its longest outside
+    // wall (the back, v = 0).
+    FloorPlan plan = Plan({Room(0, 2, 1, 10), Room(-6, 0, 6, 2)});
     plan.connections = {Connect(0, PlanConnection::kStreet, 1.0),
                         Connect(1, PlanConnection::kStreet, 1.0)};
     BuildWalls(plan);
     ASSERT_TRUE(plan.connections[0].met);
-    EXPECT_EQ(plan.connections[0].wall, WallIndex(plan, {0, 0}, {0, 8}));
+    EXPECT_EQ(plan.connections[0].wall, WallIndex(plan, {0, 2}, {0, 10}));
     ASSERT_TRUE(plan.connections[1].met);
-    EXPECT_EQ(plan.connections[1].wall, WallIndex(plan, {-6, 10}, {6, 10}));
+    EXPECT_EQ(plan.connections[1].wall, WallIndex(plan, {-6, 0}, {6, 0}));
 }
 
 // --- Windows ------------------------------------------------------------------------------
@@ -298,20 +302,21 @@ TEST(FloorPlan, WindowGoesInTheMiddleOfItsSide) {
 }
 
 TEST(FloorPlan, WindowUsesTheLongestOutsidePieceOfItsSide) {
-    // B covers the left 2 m of A's back side: the window goes in the middle of the rest.
-    FloorPlan plan = Plan({Room(0, 0, 6, 3), Room(0, 3, 2, 5)});
+    // B covers the left 2 m of A's back side (v = min): the window goes in the middle of
+    // the rest.
+    FloorPlan plan = Plan({Room(0, 0, 6, 3), Room(0, -2, 2, 0)});
     plan.windows = {Window(0, 2, 1.0, 5.0, 1.0), Window(0, 3), Window(1, 0),
                     Window(0, 0, 1, 1, 2.9)};
     BuildWalls(plan);
     const PlanWindow &back = plan.windows[0];
     ASSERT_TRUE(back.placed);
-    EXPECT_EQ(back.wall, WallIndex(plan, {2, 3}, {6, 3}));
-    EXPECT_EQ(back.centre, dvec2(4, 3));
+    EXPECT_EQ(back.wall, WallIndex(plan, {2, 0}, {6, 0}));
+    EXPECT_EQ(back.centre, dvec2(4, 0));
     EXPECT_DOUBLE_EQ(plan.walls[back.wall].openings.at(0).top, 2.9);  // clamped to the wall
     EXPECT_TRUE(plan.windows[1].placed);                              // A's left side
-    EXPECT_FALSE(plan.windows[2].placed);  // B's front is A's back: no outside wall
+    EXPECT_FALSE(plan.windows[2].placed);  // B's front (v = 0) is A's back: no outside wall
     EXPECT_EQ(plan.windows[2].wall, -1);
-    EXPECT_FALSE(plan.windows[3].placed);  // sill at the clamped top: no height left
+    EXPECT_FALSE(plan.windows[3].placed);  // A's front, v = 3: sill at the clamped top
 }
 
 TEST(FloorPlan, WindowMakesWayForADoor) {

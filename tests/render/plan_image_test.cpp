@@ -11,20 +11,20 @@ namespace {
 
 // A small house with its walls built by hand (the one of tests/export/plan_svg_test.cpp):
 //
-//   v=12 +-----------window----------+
+//   v=0  +-----------window----------+   the back (v = min)
 //        |         Atrium            |
-//   v=4  +--curtain--+passage+--door--+
+//   v=8  +--curtain--+passage+--door--+
 //        | Cubiculum | Fauces| Taberna|
-//   v=0  +-----------+-door--+-window-+
+//   v=12 +-----------+-door--+-window-+   the front (v = max), the street
 //        u=0         4       6        10
 // Connections Taberna–street and Cubiculum–Fauces are not met.
 geom::FloorPlan SmallHouse() {
     using geom::OpeningKind;
     geom::FloorPlan plan;
-    plan.rooms = {{"House/Fauces", "Fauces", {4, 0}, {6, 4}, 4.0},
-                  {"House/Atrium", "Atrium", {0, 4}, {10, 12}, 4.0},
-                  {"House/Cubiculum", "Cubiculum", {0, 0}, {4, 4}, 4.0},
-                  {"House/Taberna", "Taberna", {6, 0}, {10, 4}, 4.0}};
+    plan.rooms = {{"House/Fauces", "Fauces", {4, 8}, {6, 12}, 4.0},
+                  {"House/Atrium", "Atrium", {0, 0}, {10, 8}, 4.0},
+                  {"House/Cubiculum", "Cubiculum", {0, 8}, {4, 12}, 4.0},
+                  {"House/Taberna", "Taberna", {6, 8}, {10, 12}, 4.0}};
     const int street = geom::PlanConnection::kStreet;
     struct C {
         int a, b;
@@ -47,19 +47,20 @@ geom::FloorPlan SmallHouse() {
         o.exterior = connection == 0;
         plan.walls.back().openings.push_back(o);
     };
-    wall({0, 0}, {4, 0}, 2, -1);
-    wall({4, 0}, {6, 0}, 0, -1), opening(0.55, 1.45, OpeningKind::Door, 0, -1);
-    wall({6, 0}, {10, 0}, 3, -1), opening(1.5, 2.5, OpeningKind::Door, -1, 1);
-    wall({10, 0}, {10, 4}, 3, -1);
-    wall({10, 4}, {10, 12}, 1, -1);
-    wall({10, 12}, {0, 12}, 1, -1), opening(4.5, 5.5, OpeningKind::Door, -1, 0);
-    wall({0, 12}, {0, 4}, 1, -1);
-    wall({0, 4}, {0, 0}, 2, -1);
-    wall({0, 4}, {4, 4}, 1, 2), opening(1.2, 2.8, OpeningKind::Curtain, 2, -1);
-    wall({4, 4}, {6, 4}, 1, 0), opening(0.1, 1.9, OpeningKind::Passage, 1, -1);
-    wall({6, 4}, {10, 4}, 1, 3), opening(1.5, 2.4, OpeningKind::Door, 3, -1);
-    wall({4, 0}, {4, 4}, 2, 0);
-    wall({6, 0}, {6, 4}, 0, 3);
+    // Left of a→b is the side of (−dv, du): the street door's wall has Fauces on its right.
+    wall({0, 12}, {4, 12}, -1, 2);
+    wall({4, 12}, {6, 12}, -1, 0), opening(0.55, 1.45, OpeningKind::Door, 0, -1);
+    wall({6, 12}, {10, 12}, -1, 3), opening(1.5, 2.5, OpeningKind::Door, -1, 1);
+    wall({10, 12}, {10, 8}, -1, 3);
+    wall({10, 8}, {10, 0}, -1, 1);
+    wall({10, 0}, {0, 0}, -1, 1), opening(4.5, 5.5, OpeningKind::Door, -1, 0);
+    wall({0, 0}, {0, 8}, -1, 1);
+    wall({0, 8}, {0, 12}, -1, 2);
+    wall({0, 8}, {4, 8}, 2, 1), opening(1.2, 2.8, OpeningKind::Curtain, 2, -1);
+    wall({4, 8}, {6, 8}, 0, 1), opening(0.1, 1.9, OpeningKind::Passage, 1, -1);
+    wall({6, 8}, {10, 8}, 3, 1), opening(1.5, 2.4, OpeningKind::Door, 3, -1);
+    wall({4, 12}, {4, 8}, 0, 2);
+    wall({6, 12}, {6, 8}, 3, 0);
     return plan;
 }
 
@@ -113,15 +114,31 @@ TEST(PlanImage, SizeAndFit) {
 
 TEST(PlanImage, FrontAtTheBottomSeenFromAbove) {
     geom::FloorPlan plan = SmallHouse();
-    PlanImageLayout above = LayoutPlanImage(plan, {});
-    EXPECT_TRUE(above.uLeftward);  // identity frame: right-handed
-    EXPECT_GT(above.Pixel({5, 2}).y, above.Pixel({5, 8}).y);
-    EXPECT_GT(above.Pixel({2, 2}).x, above.Pixel({8, 2}).x);
-    PlanImageOptions chart;
-    chart.viewFromAbove = false;
-    EXPECT_FALSE(LayoutPlanImage(plan, chart).uLeftward);
-    plan.frame.axes[2] = -plan.frame.axes[2];  // left-handed
-    EXPECT_FALSE(LayoutPlanImage(plan, {}).uLeftward);
+    // 10.45 × 12.45 m (walls included) into 488 × 458 pixels (512 less the margins and the
+    // 30-pixel band): the height decides, the plan is centred across.
+    const double s = 458 / 12.45, left = (512 - 10.45 * s) / 2;
+    for (bool rightHanded : {true, false}) {
+        if (!rightHanded) plan.frame.axes[2] = -plan.frame.axes[2];  // left-handed
+        for (bool fromAbove : {true, false}) {
+            SCOPED_TRACE(std::string(rightHanded ? "right-handed" : "left-handed") +
+                         (fromAbove ? ", seen from above" : ", u-v chart"));
+            PlanImageOptions o;
+            o.viewFromAbove = fromAbove;
+            PlanImageLayout l = LayoutPlanImage(plan, o);
+            // Seen from above, u grows to the right for a right-handed frame (the identity)
+            // and to the left for a left-handed one; a u–v chart has it to the right.
+            bool uRight = rightHanded || !fromAbove;
+            EXPECT_EQ(l.uLeftward, !uRight);
+            EXPECT_NEAR(l.pixelsPerMetre, s, 1e-9);
+            // v grows downwards: the back (v = −0.225) under the top margin, the front
+            // (v = 12.225) on the band; Fauces (front) below the atrium (back).
+            EXPECT_NEAR(l.Pixel({5, -0.225}).y, 12.0, 1e-9);
+            EXPECT_NEAR(l.Pixel({5, 12.225}).y, 470.0, 1e-9);
+            EXPECT_GT(l.Pixel({5, 10}).y, l.Pixel({5, 4}).y);
+            EXPECT_NEAR(l.Pixel({-0.225, 5}).x, uRight ? left : 512 - left, 1e-9);
+            EXPECT_NEAR(l.Pixel({10.225, 5}).x, uRight ? 512 - left : left, 1e-9);
+        }
+    }
 }
 
 // Rooms, walls, gaps and marks where the plan puts them, with and without anti-aliasing.
@@ -135,9 +152,9 @@ TEST(PlanImage, RoomsWallsAndGaps) {
         PlanImageLayout layout = LayoutPlanImage(plan, o);
         Px fill = Quantized(o.roomFill);
         // Away from the labels, which sit at the room centres.
-        EXPECT_EQ(At(img, layout, {2.5, 10}), fill);  // Atrium
-        EXPECT_EQ(At(img, layout, {9, 1}), fill);     // Taberna
-        EXPECT_EQ(At(img, layout, {5, 3}), fill);     // Fauces
+        EXPECT_EQ(At(img, layout, {2.5, 2}), fill);  // Atrium
+        EXPECT_EQ(At(img, layout, {9, 11}), fill);   // Taberna
+        EXPECT_EQ(At(img, layout, {5, 9}), fill);    // Fauces
         // Wall centre lines: a point a third into every piece between openings (the middle
         // of some is crossed by an unmet connection's red line).
         for (const geom::WallSegment &w : plan.walls) {
@@ -149,17 +166,17 @@ TEST(PlanImage, RoomsWallsAndGaps) {
             for (const geom::WallOpening &op : w.openings) piece(op.from), from = op.to;
             piece(length);
         }
-        EXPECT_TRUE(Dark(At(img, layout, {10, 8})));
+        EXPECT_TRUE(Dark(At(img, layout, {10, 4})));
         // Gaps on the centre line: the street door, the passage, the interior door, the
         // back window (its double line lies off the centre line).
         for (glm::dvec2 gap :
-             {glm::dvec2(5, 0), glm::dvec2(5, 4), glm::dvec2(7.95, 4), glm::dvec2(5, 12)}) {
+             {glm::dvec2(5, 12), glm::dvec2(5, 8), glm::dvec2(7.95, 8), glm::dvec2(5, 0)}) {
             Px p = At(img, layout, gap);
             EXPECT_FALSE(Dark(p)) << gap.x << "," << gap.y;
             EXPECT_GT(p.r + p.g + p.b, 3 * 200) << gap.x << "," << gap.y;
         }
         // The cross in the middle of the unmet Cubiculum–Fauces line is red.
-        Px cross = At(img, layout, {3.5, 2});
+        Px cross = At(img, layout, {3.5, 10});
         EXPECT_GT(cross.r, 150);
         EXPECT_LT(cross.g, 110);
         EXPECT_LT(cross.b, 110);
@@ -184,19 +201,23 @@ TEST(PlanImage, LabelsTitleAndScaleAreDrawn) {
                 n += img.At(x, y)[0] < 128;
         return n;
     };
-    glm::dvec2 atrium = layout.Pixel({5, 8});
+    glm::dvec2 atrium = layout.Pixel({5, 4});
     int ax = static_cast<int>(atrium.x), ay = static_cast<int>(atrium.y);
     EXPECT_GT(inkIn(with, ax - 30, ay - 10, ax + 30, ay + 10), 20);  // "Atrium"
     EXPECT_GT(inkIn(with, 0, 0, 512, o.margin + 18), 20);            // the title
-    int bandTop = static_cast<int>(layout.Pixel({0, -0.225}).y);
+    // The band under the plan starts at its front edge (v = max, walls included).
+    int bandTop = static_cast<int>(layout.Pixel({0, 12.225}).y);
+    EXPECT_EQ(bandTop, 512 - o.margin - 30);
     EXPECT_GT(inkIn(with, 0, bandTop, 200, 512), 40);  // the bar and "2 m"
 
-    // The arrows keep the band, so the plan stays where it was.
+    // The arrows keep the band, so the plan stays where it was; they stay inside it.
     o.showLabels = o.showScale = false;
     Image8 without = DrawPlan(plan, o);
     EXPECT_EQ(inkIn(without, ax - 30, ay - 10, ax + 30, ay + 10), 0);
     EXPECT_EQ(inkIn(without, 0, bandTop, 200, 512), 0);
-    EXPECT_EQ(At(without, layout, {5, 8}), Quantized(o.roomFill));
+    EXPECT_GT(inkIn(without, 200, bandTop, 512, bandTop + 30), 20);  // arrows and letters
+    EXPECT_EQ(inkIn(without, 0, bandTop + 30, 512, 512), 0);         // the bottom margin
+    EXPECT_EQ(At(without, layout, {5, 4}), Quantized(o.roomFill));
 
     o.showLabels = true;
     o.font = "/nonexistent/font.ttf";
@@ -272,8 +293,8 @@ TEST(PlanImage, EmptyPlanAndPlanWithoutWalls) {
     plan.walls.clear();
     Image8 img = DrawPlan(plan, o);
     PlanImageLayout layout = LayoutPlanImage(plan, o);
-    EXPECT_EQ(At(img, layout, {2.5, 10}), Quantized(o.roomFill));
-    EXPECT_FALSE(Dark(At(img, layout, {10, 8})));  // an outline, not a wall
+    EXPECT_EQ(At(img, layout, {2.5, 2}), Quantized(o.roomFill));
+    EXPECT_FALSE(Dark(At(img, layout, {10, 4})));  // an outline, not a wall
 }
 
 }  // namespace
