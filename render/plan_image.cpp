@@ -181,6 +181,7 @@ Layout MakeLayout(const geom::FloorPlan &plan, const PlanImageOptions &o) {
     glm::dvec2 size = glm::max(l.bounds.max - l.bounds.min, glm::dvec2(1e-3));
     if (avail.x <= 0 || avail.y <= 0) return l;
     double s = std::min(avail.x / size.x, avail.y / size.y);
+    if (o.pixelsPerMetre > 0) s = std::min(s, o.pixelsPerMetre);
     glm::dvec2 topLeft = glm::dvec2(o.margin, o.margin + titleH) + (avail - size * s) / 2.0;
     l.map.pixelsPerMetre = s;
     // The bounding box's top corner is (max.u or min.u, min.v); the origin follows from it.

@@ -24,6 +24,10 @@ namespace coniectura::render {
 
 struct PlanImageOptions {
     int width = 512, height = 512;  // of the image, pixels
+    // Pixels per metre; 0: the largest scale that fits the plan in the image
+    // (a given scale larger than that is lowered to it). Plans drawn at one
+    // scale compare the houses' sizes.
+    double pixelsPerMetre = 0;
     int margin = 12;                // pixels kept clear on every side
     // Edges blended by the pixel area they cover; off: a pixel is drawn when its centre is
     // inside (hard edges, exact colours only).

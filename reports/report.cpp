@@ -80,10 +80,26 @@ std::string ProvenanceSection(const ReportInput &in) {
 std::string ImagesSections(const ReportInput &in) {
     const ReportImages &im = in.images;
     std::string s;
-    if (im.contactSheet) {
+    if (im.contactSheet && im.planSheet) {
+        s += Section("contact-sheet", "Contact sheet",
+                     "<p class=\"note\">A sample of the hypotheses, each rendered alone. Beside "
+                     "it, the floor plan of each of the same hypotheses, tile for tile in the same "
+                     "order: the rooms the rules laid out, the walls with their doors, passages "
+                     "and windows, and connections the layout could not honour as red dashed "
+                     "lines; each plan is scaled to fit its tile.</p><div class=\"sheets\">" +
+                         detail::Figure(*im.contactSheet, in, "contact-sheet") +
+                         detail::Figure(*im.planSheet, in, "plan-sheet") + "</div>");
+    } else if (im.contactSheet) {
         s += Section("contact-sheet", "Contact sheet",
                      "<p class=\"note\">A sample of the hypotheses, each rendered alone.</p>" +
                          detail::Figure(*im.contactSheet, in, "contact-sheet"));
+    } else if (im.planSheet) {
+        s += Section("contact-sheet", "Floor plans",
+                     "<p class=\"note\">The floor plan of each of a sample of the hypotheses: "
+                     "the rooms the rules laid out, the walls with their doors, passages and "
+                     "windows, and connections the layout could not honour as red dashed lines; "
+                     "each plan is scaled to fit its tile.</p>" +
+                         detail::Figure(*im.planSheet, in, "plan-sheet"));
     }
     if (!im.frequencyMaps.empty()) {
         std::string f =
@@ -145,6 +161,7 @@ std::string RenderReport(const ReportInput &in) {
 
     std::vector<TocEntry> toc = {{"provenance", "Provenance"}};
     if (in.images.contactSheet) toc.push_back({"contact-sheet", "Contact sheet"});
+    else if (in.images.planSheet) toc.push_back({"contact-sheet", "Floor plans"});
     if (!in.images.frequencyMaps.empty()) toc.push_back({"maps", "Frequency maps"});
     if (!in.images.hypotheses.empty()) toc.push_back({"hypotheses", "Hypotheses"});
     toc.push_back({"evidence", "Evidence"});

@@ -2,7 +2,8 @@
 
 // The HTML report of a study: one self-contained report.html an expert can
 // read, print and share. It shows the study's question and provenance, the
-// contact sheet and frequency maps, every element and label with its sampled
+// contact sheet (with the floor plans of the same hypotheses beside it when
+// the rules lay out houses) and frequency maps, every element and label with its sampled
 // frequency and Wilson 95 % interval (certain ones marked; sortable and
 // filterable by a little inline script), the attrs with SVG histograms of
 // declared versus observed distributions, the goodness-of-fit tests with
@@ -38,6 +39,9 @@ struct ReportImage {
 // drawn in (render::WithLegend); their captions should name the label shown.
 struct ReportImages {
     std::optional<ReportImage> contactSheet;
+    // The floor plans of the contact sheet's hypotheses, tile for tile in the
+    // same order; shown beside it (or alone when there is no contact sheet).
+    std::optional<ReportImage> planSheet;
     std::vector<ReportImage> frequencyMaps;  // per label, variability, entropy, …
     std::vector<ReportImage> hypotheses;     // chosen thumbnails (modal, most/least typical, …)
 };

@@ -45,6 +45,9 @@ figure img { max-width: 100%; height: auto; border: 1px solid var(--rule); backg
 figcaption { font-size: .9rem; color: var(--muted); margin-top: .3rem; }
 .figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(300px, 1fr)); gap: 1rem; }
 .figures figure { margin: 0; }
+.sheets { display: grid; grid-template-columns: repeat(auto-fit, minmax(min(100%, 24rem), 1fr));
+          gap: 1rem; align-items: start; }
+.sheets figure { margin: 0; }
 .table-wrap { overflow-x: auto; max-width: 100%; }
 table { border-collapse: collapse; width: 100%; font-size: .88rem; margin: .4rem 0 1rem; }
 caption { text-align: left; color: var(--muted); font-size: .88rem; padding: .2rem 0 .5rem; }

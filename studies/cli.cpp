@@ -16,9 +16,12 @@
 #include "core/export/gltf.h"
 #include "core/export/leaves_json.h"
 #include "core/export/obj.h"
+#include "core/export/plan_svg.h"
 #include "core/export/x3d.h"
 #include "core/lang/parser.h"
 #include "core/lang/printer.h"
+#include "render/image.h"
+#include "render/plan_image.h"
 #include "sampler/compare.h"
 #include "sampler/csv.h"
 #include "sampler/evidence.h"
@@ -138,16 +141,49 @@ struct DeriveArgs {
     std::string rules;
     ShapeOptions shapes;
     uint64_t seed = 0;
-    std::string output, leaves;
+    std::string output, leaves, plan;
     int maxDepth = 1024;
     int64_t maxShapes = 2'000'000;
 };
+
+// One file per house: plan.svg, then plan-2.svg, plan-3.svg, … for more.
+std::string WritePlans(const std::vector<geom::FloorPlan> &plans, const std::string &path) {
+    std::filesystem::path p(path);
+    for (size_t i = 0; i < plans.size(); ++i) {
+        std::filesystem::path file = p;
+        if (i > 0) {
+            file.replace_filename(p.stem().string() + "-" + std::to_string(i + 1) +
+                                  p.extension().string());
+        }
+        std::string err;
+        if (p.extension() == ".svg") {
+            exporter::PlanSvgOptions o;
+            o.title = plans[i].rooms.empty() ? "" : plans[i].rooms[0].key.substr(
+                                                        0, plans[i].rooms[0].key.find('/'));
+            err = base::WriteFileAtomic(file.string(), exporter::PlanSvg(plans[i], o));
+        } else {
+            render::PlanImageOptions o;
+            o.width = o.height = 1024;
+            std::string textError;
+            render::Image8 image = render::DrawPlan(plans[i], o, nullptr, &textError);
+            err = textError.empty() ? render::WritePng(file.string(), image) : textError;
+        }
+        if (!err.empty()) return err;
+    }
+    return {};
+}
 
 int Derive(const DeriveArgs &a) {
     base::DiagnosticSink sink;
     std::string ext = std::filesystem::path(a.output).extension().string();
     if (ext != ".glb" && ext != ".obj" && ext != ".x3d") {
         std::cerr << "coniectura derive: -o must name a .glb, .obj or .x3d file, found '" << a.output
+                  << "'\n";
+        return kExitUsage;
+    }
+    std::string planExt = std::filesystem::path(a.plan).extension().string();
+    if (!a.plan.empty() && planExt != ".svg" && planExt != ".png") {
+        std::cerr << "coniectura derive: --plan must name a .svg or .png file, found '" << a.plan
                   << "'\n";
         return kExitUsage;
     }
@@ -177,12 +213,19 @@ int Derive(const DeriveArgs &a) {
         std::cerr << r.failure.ToString() << '\n';
         return kExitFailed;
     }
+    for (const base::Diagnostic &v : r.violations) std::cerr << v.ToString() << '\n';
+    if (!a.plan.empty() && r.plans.empty()) {
+        std::cerr << "coniectura derive: --plan: the rules laid out no house (a pack(…) on a "
+                     "lot or footprint)\n";
+        return kExitData;
+    }
     std::string err = ext == ".glb"   ? exporter::ExportGlb(r.model, a.output)
                       : ext == ".obj" ? exporter::ExportObj(r.model, a.output)
                                       : exporter::ExportX3d(r.model, a.output);
     if (err.empty() && !a.leaves.empty()) {
         err = base::WriteFileAtomic(a.leaves, exporter::LeavesJson(r.model));
     }
+    if (err.empty() && !a.plan.empty()) err = WritePlans(r.plans, a.plan);
     if (!err.empty()) {
         std::cerr << "coniectura derive: " << err << '\n';
         return kExitIo;
@@ -451,6 +494,7 @@ int RunCli(int argc, char **argv) {
     derive->add_option("--seed", d.seed, "sample seed");
     derive->add_option("-o,--output", d.output, "output model (.glb, .obj or .x3d)")->required();
     derive->add_option("--leaves", d.leaves, "also write one JSON record per leaf");
+    derive->add_option("--plan", d.plan, "also write the floor plan of each house (.svg or .png)");
     derive->add_option("--max-depth", d.maxDepth, "rule applications on one path")
         ->check(CLI::Range(1, 100000));
     derive->add_option("--max-shapes", d.maxShapes, "shapes in one derivation")

@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <numeric>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "core/base/file_util.h"
 #include "core/base/hash.h"
 #include "core/export/gltf.h"
 #include "core/export/obj.h"
+#include "core/export/plan_svg.h"
 #include "render/bounds.h"
 #include "render/color.h"
 #include "sampler/stats/intervals.h"
@@ -22,6 +26,7 @@
 #include "render/image.h"
 #include "render/lighting.h"
 #include "render/path_tracer.h"
+#include "render/plan_image.h"
 #include "render/scene.h"
 
 namespace coniectura::studies {
@@ -74,6 +79,61 @@ std::string AttrText(const Prepared &p, const eval::DeriveResult &r, const std::
     return eval::ToString(r.attrValues[shape][slot]);
 }
 
+// One of the contact sheets' hypotheses: what its tile shows under and beside
+// the picture, the same for every view.
+struct SheetEntry {
+    std::string caption, sortKey;
+    double sortNumber = NAN;
+    size_t houses = 0;       // floor plans the derivation laid out
+    geom::FloorPlan floorPlan;  // the first house's
+    render::Image8 plan;     // drawn at the thumbnail size, every plan at one scale
+    std::string planError;   // why its text could not be drawn
+};
+
+// How a house's floor plan is drawn as a thumbnail. Small tiles leave out the
+// scale bar and the u/v arrows: their band is 30 px high and would leave no
+// room for the plan.
+render::PlanImageOptions PlanTileOptions(int size) {
+    render::PlanImageOptions o;
+    o.width = o.height = size;
+    o.margin = std::clamp(size / 32, 2, 12);
+    o.showScale = o.showAxes = size >= 160;
+    return o;
+}
+
+// The tile of a hypothesis without a house, so the plan sheet's grid matches
+// the contact sheet's cell for cell.
+render::Image8 NoHouseTile(int size, std::string *textError) {
+    render::Image8 img(size, size);
+    img.Fill(glm::vec3(1.0f));
+    render::TextStyle style{std::clamp(size / 12, 8, 13), {0.45f, 0.45f, 0.45f},
+                            render::kDefaultFont};
+    std::string err = render::DrawText(img, size / 2, size / 2 - style.size / 2, "no house", style,
+                                       render::TextAlign::Center);
+    if (!err.empty() && textError) *textError = err;
+    return img;
+}
+
+// Every house of one exported hypothesis as SVG beside its models:
+// exports/<what>_<index>_plan.svg, then _plan-2.svg, … for more houses (as
+// `coniectura derive --plan` names them).
+std::string ExportPlans(const std::vector<geom::FloorPlan> &plans, const std::string &dir,
+                        const std::string &stem, const std::string &title,
+                        const std::string &what, Pictures &out) {
+    for (size_t h = 0; h < plans.size(); ++h) {
+        std::string house = plans.size() > 1 ? ", house " + std::to_string(h + 1) + " of " +
+                                                   std::to_string(plans.size())
+                                             : "";
+        std::string name = stem + "_plan" + (h == 0 ? "" : "-" + std::to_string(h + 1)) + ".svg";
+        exporter::PlanSvgOptions o;
+        o.title = title + " - " + what + house;
+        std::string err = base::WriteFileAtomic(dir + "/" + name, exporter::PlanSvg(plans[h], o));
+        if (!err.empty()) return err;
+        out.exports.emplace_back("floor plan of " + what + house, name);
+    }
+    return {};
+}
+
 }  // namespace
 
 std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
@@ -85,8 +145,16 @@ std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
 
     // Pass 1 over every kept hypothesis, in parallel: the union of their
     // bounds (one camera for the study; leaf scopes bound the geometry),
-    // typicality, and the configuration (the set of elements) of each.
+    // typicality, and the configuration (the set of elements) of each; for
+    // the contact sheets' hypotheses also their captions, sort keys and floor
+    // plans (plans and attrs do not depend on the meshes left out here). Each
+    // writes only its own slots: the same results for any thread count.
     const size_t count0 = accepted.size();
+    const size_t count = std::min<size_t>(static_cast<size_t>(st.thumbnails), count0);
+    std::vector<SheetEntry> sheet(count);
+    // Room labels repeat from plan to plan: one text cache per thread (the
+    // pixels do not depend on what a cache already holds).
+    tbb::enumerable_thread_specific<render::PlanTextCache> textCaches;
     std::vector<double> scores(count0);
     std::vector<uint64_t> configs(count0);
     std::vector<render::Bounds3> boxes(count0);
@@ -120,6 +188,35 @@ std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
         }
         scores[i] = score;
         configs[i] = config;
+        if (i < count) {
+            SheetEntry &e = sheet[i];
+            e.caption = "#" + std::to_string(accepted[i].first);
+            for (const std::string &c : st.caption) e.caption += "  " + c + " " + AttrText(p, r, c);
+            if (!st.sort.empty()) {
+                e.sortKey = AttrText(p, r, st.sort);
+                char *end = nullptr;
+                e.sortNumber = std::strtod(e.sortKey.c_str(), &end);
+                if (end == e.sortKey.c_str()) e.sortNumber = NAN;
+            }
+            e.houses = r.plans.size();
+            if (!r.plans.empty()) e.floorPlan = std::move(r.plans[0]);
+        }
+    });
+    // Every plan of the sheet at one scale, the largest that fits them all,
+    // so the sheet compares the houses' sizes as the 3D sheet's one camera does.
+    double planScale = INFINITY;
+    for (const SheetEntry &e : sheet) {
+        if (e.houses == 0) continue;
+        render::PlanImageOptions fit = PlanTileOptions(st.size);
+        double s = render::LayoutPlanImage(e.floorPlan, fit).pixelsPerMetre;
+        if (s > 0) planScale = std::min(planScale, s);
+    }
+    tbb::parallel_for(size_t{0}, count, [&](size_t i) {
+        SheetEntry &e = sheet[i];
+        if (e.houses == 0) return;
+        render::PlanImageOptions o = PlanTileOptions(st.size);
+        if (std::isfinite(planScale)) o.pixelsPerMetre = planScale;
+        e.plan = render::DrawPlan(e.floorPlan, o, &textCaches.local(), &e.planError);
     });
     render::Bounds3 bounds;
     double bestScore = -INFINITY, worstScore = INFINITY;
@@ -152,16 +249,75 @@ std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
         chosen.emplace_back("most_typical", most);
         chosen.emplace_back("least_typical", least);
     }
+    const std::string studyTitle = st.title.empty() ? st.name : st.title;
     if (!chosen.empty()) fs::create_directories(dir + "/exports", ec);
     for (const auto &[what, i] : chosen) {
         eval::DeriveResult r = Derive(p, accepted[i].second);
+        std::string stem = "exports/" + what + "_" + std::to_string(accepted[i].first);
+        std::string described = what + " (sample " + std::to_string(accepted[i].first) + ")";
         for (const std::string &format : st.formats) {
-            std::string name = "exports/" + what + "_" + std::to_string(accepted[i].first) + "." + format;
+            std::string name = stem + "." + format;
             std::string err = format == "glb" ? exporter::ExportGlb(r.model, dir + "/" + name)
                                               : exporter::ExportObj(r.model, dir + "/" + name);
             if (!err.empty()) return err;
-            out.exports.emplace_back(what + " (sample " + std::to_string(accepted[i].first) + ")", name);
+            out.exports.emplace_back(described, name);
         }
+        std::string err = ExportPlans(r.plans, dir, stem, studyTitle, described, out);
+        if (!err.empty()) return err;
+    }
+
+    // The order of the contact sheets: sample order, or by the sort attr.
+    std::vector<size_t> order(count);
+    std::iota(order.begin(), order.end(), size_t{0});
+    if (!st.sort.empty()) {
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+            const SheetEntry &x = sheet[a], &y = sheet[b];
+            if (!std::isnan(x.sortNumber) && !std::isnan(y.sortNumber) &&
+                x.sortNumber != y.sortNumber) {
+                return x.sortNumber < y.sortNumber;
+            }
+            return x.sortKey < y.sortKey;
+        });
+    }
+    std::string sheetOf = std::to_string(count) + " of " + std::to_string(accepted.size()) +
+                          " hypotheses" + (st.sort.empty() ? "" : ", by " + st.sort);
+
+    // The floor plans of the same hypotheses in the same order, when the
+    // rules lay out houses: thumbnails/plan_<i>.png and plan_sheet.png.
+    bool anyHouse = false, severalHouses = false;
+    for (const SheetEntry &e : sheet) {
+        anyHouse = anyHouse || e.houses > 0;
+        severalHouses = severalHouses || e.houses > 1;
+    }
+    if (anyHouse) {
+        fs::create_directories(dir + "/thumbnails", ec);
+        std::vector<render::Image8> images;
+        std::vector<std::string> captions;
+        for (size_t i : order) {
+            const SheetEntry &e = sheet[i];
+            std::string textError = e.planError;
+            if (e.houses > 0) {
+                std::string err = render::WritePng(
+                    dir + "/thumbnails/plan_" + std::to_string(accepted[i].first) + ".png", e.plan);
+                if (!err.empty()) return err;
+                images.push_back(e.plan);
+            } else {
+                images.push_back(NoHouseTile(st.size, &textError));
+            }
+            if (!textError.empty()) {
+                return "floor plan of sample " + std::to_string(accepted[i].first) + ": " +
+                       textError;
+            }
+            captions.push_back(e.caption);
+        }
+        render::ContactSheetOptions cso;
+        cso.title = studyTitle + " - floor plans of " + sheetOf +
+                    (severalHouses ? ", the first house of each" : "");
+        render::ContactSheet planSheet = render::MakeContactSheet(images, captions, cso);
+        if (!planSheet.error.empty()) return "plan sheet: " + planSheet.error;
+        std::string err = render::WritePng(dir + "/plan_sheet.png", planSheet.image);
+        if (!err.empty()) return err;
+        out.planSheet = "plan_sheet.png";
     }
 
     if (st.thumbnails == 0 && st.maps.empty()) return {};
@@ -191,31 +347,21 @@ std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
     ro.seed = st.seed;
     ro.aovs = false;
 
-    // Thumbnails of the first hypotheses, in sample order or sorted by an
-    // attr: one contact sheet per view (the first view's is contact_sheet.png).
-    size_t count = std::min<size_t>(static_cast<size_t>(st.thumbnails), accepted.size());
+    // Thumbnails of the first hypotheses, in the sheets' order: one contact
+    // sheet per view (the first view's is contact_sheet.png).
     for (size_t v = 0; v < st.views.size() && count > 0; ++v) {
         std::string suffix = v == 0 ? "" : "_" + st.views[v];
         render::Camera viewCamera =
             v == 0 ? camera
                    : render::FrameView(bounds, render::ParseView(st.views[v]).value_or(render::View::Front), 1.0f);
-        struct Tile {
-            size_t index;
-            std::string sortKey;
-            double sortNumber;
-            std::string caption;
-            render::Image8 image;
-        };
-        std::vector<Tile> tiles(count);
+        std::vector<render::Image8> rendered(count);
         for (size_t i = 0; i < count; ++i) {
             eval::DeriveResult r = Derive(p, accepted[i].second);
             render::Scene scene(*device, r.model, sceneOptions);
             render::RenderOptions tro = ro;
             tro.aovs = st.exr;
             render::Framebuffer fb = render::Render(scene, viewCamera, environment, tro);
-            Tile &t = tiles[i];
-            t.index = i;
-            t.image = render::ToneMapImage(fb);
+            rendered[i] = render::ToneMapImage(fb);
             if (st.exr) {
                 fs::create_directories(dir + "/thumbnails", ec);
                 std::string err = render::WriteExr(dir + "/thumbnails/sample_" +
@@ -223,42 +369,24 @@ std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
                                                    render::FramebufferChannels(fb));
                 if (!err.empty()) return err;
             }
-            t.caption = "#" + std::to_string(accepted[i].first);
-            for (const std::string &c : st.caption) t.caption += "  " + c + " " + AttrText(p, r, c);
-            if (!st.sort.empty()) {
-                t.sortKey = AttrText(p, r, st.sort);
-                char *end = nullptr;
-                t.sortNumber = std::strtod(t.sortKey.c_str(), &end);
-                if (end == t.sortKey.c_str()) t.sortNumber = NAN;
-            }
-        }
-        if (!st.sort.empty()) {
-            std::stable_sort(tiles.begin(), tiles.end(), [](const Tile &a, const Tile &b) {
-                if (!std::isnan(a.sortNumber) && !std::isnan(b.sortNumber) && a.sortNumber != b.sortNumber) {
-                    return a.sortNumber < b.sortNumber;
-                }
-                return a.sortKey < b.sortKey;
-            });
         }
         std::vector<render::Image8> images;
         std::vector<std::string> captions;
         fs::create_directories(dir + "/thumbnails", ec);
-        for (const Tile &t : tiles) {
+        for (size_t i : order) {
             std::string err = render::WritePng(dir + "/thumbnails/sample_" +
-                                                   std::to_string(accepted[t.index].first) + suffix + ".png",
-                                               t.image);
+                                                   std::to_string(accepted[i].first) + suffix + ".png",
+                                               rendered[i]);
             if (!err.empty()) return err;
-            images.push_back(t.image);
-            captions.push_back(t.caption);
+            images.push_back(std::move(rendered[i]));
+            captions.push_back(sheet[i].caption);
         }
         render::ContactSheetOptions cso;
-        cso.title = (st.title.empty() ? st.name : st.title) + " - " + std::to_string(count) +
-                    " of " + std::to_string(accepted.size()) + " hypotheses" +
-                    (st.sort.empty() ? "" : ", by " + st.sort) + (v == 0 ? "" : ", " + st.views[v]);
-        render::ContactSheet sheet = render::MakeContactSheet(images, captions, cso);
-        if (!sheet.error.empty()) return "contact sheet: " + sheet.error;
+        cso.title = studyTitle + " - " + sheetOf + (v == 0 ? "" : ", " + st.views[v]);
+        render::ContactSheet contact = render::MakeContactSheet(images, captions, cso);
+        if (!contact.error.empty()) return "contact sheet: " + contact.error;
         std::string name = "contact_sheet" + suffix + ".png";
-        std::string err = render::WritePng(dir + "/" + name, sheet.image);
+        std::string err = render::WritePng(dir + "/" + name, contact.image);
         if (!err.empty()) return err;
         if (v == 0) out.contactSheet = name;
         else out.maps.emplace_back("Contact sheet, " + st.views[v] + " view", name);

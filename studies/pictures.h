@@ -1,9 +1,10 @@
 #pragma once
 
 // The pictures and exports of a study: thumbnails and the contact sheet,
+// the floor plans of the same hypotheses when the rules lay out houses,
 // label frequency and variability maps, the frequency-coloured model, and
-// the chosen hypotheses as glb/obj. The only file that joins the rules'
-// derivations to the render layer.
+// the chosen hypotheses as glb/obj (with their plans as SVG). The only file
+// that joins the rules' derivations to the render layer.
 
 #include <string>
 #include <utility>
@@ -16,6 +17,9 @@ namespace coniectura::studies {
 
 struct Pictures {
     std::string contactSheet;  // paths relative to the output folder; empty when not made
+    // The floor plans of the contact sheet's hypotheses, in its order (the
+    // first house of each); empty when none of them lays out a house.
+    std::string planSheet;
     std::vector<std::pair<std::string, std::string>> maps;     // (caption, png)
     std::string frequencyExr;
     std::string frequencyModel;
@@ -26,7 +30,14 @@ struct Pictures {
 // Finds an attr named "name" (of the first initial shape) or "shape.name".
 bool ResolveAttrName(const Prepared &p, const std::string &name, size_t &shape, int32_t &slot);
 
-// `accepted` lists (index, seed) of the kept samples in index order.
+// `accepted` lists (index, seed) of the kept samples in index order. Writes
+// into `dir`: thumbnails/sample_<i>[_<view>].png and contact_sheet[_<view>].png
+// of the first render.thumbnails hypotheses; for those that lay out a house,
+// thumbnails/plan_<i>.png (its first house) and plan_sheet.png (same order
+// and captions; a blank "no house" tile for the others); maps/, the
+// frequency model, and exports/<what>_<i>.<format> with
+// exports/<what>_<i>_plan[-<k>].svg per house. Every file is the same for any
+// thread count. Returns an error message, or "".
 std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
                          const std::vector<std::pair<int64_t, uint64_t>> &accepted,
                          const std::string &dir, Pictures &out);

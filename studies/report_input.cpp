@@ -91,6 +91,12 @@ std::string WriteStudyReport(const Prepared &p, const std::string &dir,
     if (!pictures.contactSheet.empty()) {
         in.images.contactSheet = image(pictures.contactSheet, "Contact sheet of the first hypotheses");
     }
+    if (!pictures.planSheet.empty()) {
+        in.images.planSheet = image(pictures.planSheet,
+                                    pictures.contactSheet.empty()
+                                        ? "Floor plans of the first hypotheses"
+                                        : "Floor plans of the same hypotheses, in the same order");
+    }
     for (const auto &[caption, rel] : pictures.maps) in.images.frequencyMaps.push_back(image(rel, caption));
     if (!pictures.frequencyModel.empty()) {
         in.images.frequencyMaps.push_back(

@@ -273,7 +273,8 @@ int RenderHypotheses(Study study, const std::string &dir, bool quiet) {
     }
     if (!quiet) {
         std::cerr << "rendered " << accepted.size() << " hypotheses -> " << dir << "/"
-                  << (pictures.contactSheet.empty() ? "" : " (contact_sheet.png)") << '\n';
+                  << (pictures.contactSheet.empty() ? "" : " (contact_sheet.png)")
+                  << (pictures.planSheet.empty() ? "" : " (plan_sheet.png)") << '\n';
     }
     return 0;
 }

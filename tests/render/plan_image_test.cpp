@@ -108,6 +108,16 @@ TEST(PlanImage, SizeAndFit) {
     EXPECT_NEAR(std::max(a.y, b.y), 160.0, 1e-9);
     EXPECT_NEAR((a.x + b.x) / 2, 150.0, 1e-9);  // centred across
 
+    // A given scale is kept when the plan fits at it (centred), lowered when not.
+    o.pixelsPerMetre = 5;
+    layout = LayoutPlanImage(plan, o);
+    EXPECT_EQ(layout.pixelsPerMetre, 5.0);
+    a = layout.Pixel({-0.225, -0.225}), b = layout.Pixel({10.225, 12.225});
+    EXPECT_NEAR((a.x + b.x) / 2, 150.0, 1e-9);
+    o.pixelsPerMetre = 1000;
+    EXPECT_NEAR(LayoutPlanImage(plan, o).pixelsPerMetre, 150.0 / 12.45, 1e-9);
+    o.pixelsPerMetre = 0;
+
     o.width = 0;
     EXPECT_EQ(DrawPlan(plan, o).pixels.size(), 0u);
 }

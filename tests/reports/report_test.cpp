@@ -226,6 +226,44 @@ TEST_F(ReportTest, EmbedsOrLinksItsImages) {
     EXPECT_NE(RenderReport(in).find("src=\"../freq_Window.png\""), std::string::npos);
 }
 
+TEST_F(ReportTest, ShowsThePlanSheetBesideTheContactSheet) {
+    TempDir out("plans");
+    std::string png = testing::MakePng(64, 40);
+    ASSERT_EQ(base::WriteFileAtomic(out / "contact_sheet.png", png), "");
+    ASSERT_EQ(base::WriteFileAtomic(out / "plan_sheet.png", png), "");
+    ReportInput in = Input();
+    in.imageMode = ImageMode::Link;
+    in.reportDir = out.path.string();
+    EXPECT_EQ(RenderReport(in).find("id=\"contact-sheet\""), std::string::npos);
+
+    in.images.contactSheet = ReportImage{out / "contact_sheet.png", "Contact sheet", ""};
+    std::string only3d = RenderReport(in);
+    EXPECT_EQ(only3d.find("plan_sheet.png"), std::string::npos);
+    EXPECT_EQ(only3d.find("class=\"sheets\""), std::string::npos);
+
+    in.images.planSheet =
+        ReportImage{out / "plan_sheet.png", "Floor plans of the same hypotheses", ""};
+    std::string both = Between(RenderReport(in), "<section id=\"contact-sheet\"", "</section>");
+    size_t sheet = both.find("src=\"contact_sheet.png\"");
+    size_t plans = both.find("src=\"plan_sheet.png\"");
+    ASSERT_NE(sheet, std::string::npos) << both;
+    ASSERT_NE(plans, std::string::npos) << both;
+    EXPECT_LT(sheet, plans);  // the plans beside (after) the pictures, in one grid
+    EXPECT_LT(both.find("<div class=\"sheets\">"), sheet);
+    EXPECT_NE(both.find("the floor plan of each of the same hypotheses, tile for tile"),
+              std::string::npos);
+    EXPECT_NE(both.find("alt=\"Floor plans of the same hypotheses\" width=\"64\""),
+              std::string::npos);
+
+    // Plans without pictures (views = []): the section shows the plans alone.
+    in.images.contactSheet.reset();
+    std::string html = RenderReport(in);
+    std::string alone = Between(html, "<section id=\"contact-sheet\"", "</section>");
+    EXPECT_NE(alone.find("src=\"plan_sheet.png\""), std::string::npos);
+    EXPECT_NE(alone.find(">Floor plans</h2>"), std::string::npos);
+    EXPECT_NE(html.find("<a href=\"#contact-sheet\">Floor plans</a>"), std::string::npos);
+}
+
 TEST_F(ReportTest, ShowsTheComparisonOfTwoStudies) {
     TempDir other("other");
     std::string rules = testing::kRichRules;

@@ -1,5 +1,6 @@
 // Study files and study runs, end to end: validation before anything is
-// written, and resumption after kill -9 with byte-identical outputs.
+// written, resumption after kill -9 with byte-identical outputs, and the
+// floor plans of rules that lay out houses.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -24,6 +26,31 @@ using coniectura::testing::Result;
 using Study = coniectura::testing::ScratchDir;
 
 const std::string kRules = std::string(CONIECTURA_SOURCE_DIR) + "/rules/paper/listing3.cga";
+const std::string kDomus = std::string(CONIECTURA_SOURCE_DIR) + "/rules/conimbriga/domus.cga";
+
+// Every regular file under `dir` but the two that record when and how the run
+// happened, by path relative to it.
+std::set<std::string> OutputFiles(const std::string &dir) {
+    std::set<std::string> out;
+    for (const auto &e : fs::recursive_directory_iterator(dir)) {
+        if (!e.is_regular_file()) continue;
+        std::string rel = fs::relative(e.path(), dir).string();
+        if (rel != "provenance.json" && rel != "report.html") out.insert(rel);
+    }
+    return out;
+}
+
+// Names in `dir` of the form prefix + X + ".png", as the set of X.
+std::set<std::string> PngStems(const std::string &dir, const std::string &prefix) {
+    std::set<std::string> out;
+    for (const auto &e : fs::directory_iterator(dir)) {
+        std::string name = e.path().filename().string();
+        if (name.rfind(prefix, 0) == 0 && e.path().extension() == ".png") {
+            out.insert(name.substr(prefix.size(), name.size() - prefix.size() - 4));
+        }
+    }
+    return out;
+}
 
 TEST_F(Study, ErrorsNameTheirPlaceAndNothingIsWritten) {
     std::string f = Write("bad.toml",
@@ -106,6 +133,56 @@ TEST_F(Study, ResumeAfterKillGivesIdenticalOutputs) {
         std::optional<std::string> other = coniectura::base::ReadFile(Path("cut/" + rel));
         ASSERT_TRUE(other) << rel << " is missing after the resumed run";
         EXPECT_TRUE(*other == *coniectura::base::ReadFile(e.path().string())) << rel << " differs";
+    }
+    // Rules without houses get no floor plans.
+    EXPECT_FALSE(fs::exists(Path("whole/plan_sheet.png")));
+    EXPECT_TRUE(PngStems(Path("whole/thumbnails"), "plan_").empty());
+}
+
+// Rules that lay out houses: a floor plan per thumbnail and a plan sheet in
+// the contact sheet's order, plans beside the exported models, the report
+// showing the sheet; the same bytes for 1 and 2 threads and after --resume.
+TEST_F(Study, HousesGetFloorPlansBesideTheirPictures) {
+    std::string study = Write("domus.toml",
+                              "[study]\nname = \"domus\"\nrules = \"" + kDomus + "\"\n"
+                              "seed = 11\nn = 6\nchunk = 256\n"
+                              "[shapes]\nlot = \"40x60\"\n"
+                              "[render]\nthumbnails = 6\nsize = 64\nspp = 1\n"
+                              "[export]\nfirst = 1\nmodal = true\n");
+    Result one = Coniectura("study run " + study + " --quiet --threads 1 -o " + Path("one"));
+    ASSERT_EQ(one.code, 0) << one.output;
+
+    std::set<std::string> samples = PngStems(Path("one/thumbnails"), "sample_");
+    EXPECT_EQ(samples.size(), 6u);
+    EXPECT_EQ(PngStems(Path("one/thumbnails"), "plan_"), samples);
+    EXPECT_TRUE(fs::exists(Path("one/plan_sheet.png")));
+    std::string report = coniectura::base::ReadFile(Path("one/report.html")).value_or("");
+    EXPECT_NE(report.find("src=\"plan_sheet.png\""), std::string::npos);
+    EXPECT_NE(report.find("src=\"contact_sheet.png\""), std::string::npos);
+
+    // Each exported model has its plan beside it, and the report links it.
+    int models = 0;
+    for (const auto &e : fs::directory_iterator(Path("one/exports"))) {
+        if (e.path().extension() != ".glb") continue;
+        ++models;
+        std::string svg = "exports/" + e.path().stem().string() + "_plan.svg";
+        std::string text = coniectura::base::ReadFile(Path("one/" + svg)).value_or("");
+        EXPECT_NE(text.find("<svg"), std::string::npos) << svg;
+        EXPECT_NE(report.find("href=\"" + svg + "\""), std::string::npos) << svg;
+    }
+    EXPECT_EQ(models, 2);  // the first and the modal hypothesis
+
+    Result two = Coniectura("study run " + study + " --quiet --threads 2 -o " + Path("two"));
+    ASSERT_EQ(two.code, 0) << two.output;
+    Result resumed =
+        Coniectura("study run " + study + " --quiet --resume --threads 2 -o " + Path("two"));
+    ASSERT_EQ(resumed.code, 0) << resumed.output;
+    std::set<std::string> files = OutputFiles(Path("one"));
+    EXPECT_EQ(OutputFiles(Path("two")), files);
+    for (const std::string &rel : files) {
+        std::optional<std::string> a = coniectura::base::ReadFile(Path("one/" + rel));
+        std::optional<std::string> b = coniectura::base::ReadFile(Path("two/" + rel));
+        EXPECT_TRUE(a && b && *a == *b) << rel << " differs between 1 and 2 threads (resumed)";
     }
 }
 
