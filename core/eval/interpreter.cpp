@@ -368,6 +368,20 @@ void Run::RunPart(const CSuccessor &body, Shape &part, const Frame &f, Ctx &ctx)
     }
 }
 
+size_t Run::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
+    size_t b = item.conditions.size();
+    for (size_t i = 0; i < item.conditions.size(); ++i) {
+        if (AsBool(Eval(item.conditions[i], cur, f), item.conditions[i].loc, "case condition")) {
+            b = i;
+            break;
+        }
+    }
+    if (opt_.recordChoices && !measuring_) {
+        res_.choices.push_back({item.site, static_cast<int32_t>(b)});
+    }
+    return b;
+}
+
 void Run::RunItems(const CSuccessor &succ, Shape &cur, const Frame &f, Ctx &ctx, bool &spawned,
                    bool &alive) {
     for (const CItem &item : succ.items) {
@@ -393,16 +407,7 @@ void Run::RunItems(const CSuccessor &succ, Shape &cur, const Frame &f, Ctx &ctx,
             break;
         }
         case CItem::Kind::Case: {
-            size_t b = item.conditions.size();
-            for (size_t i = 0; i < item.conditions.size(); ++i) {
-                if (AsBool(Eval(item.conditions[i], cur, f), item.conditions[i].loc,
-                           "case condition")) {
-                    b = i;
-                    break;
-                }
-            }
-            if (opt_.recordChoices && !measuring_) res_.choices.push_back({item.site, static_cast<int32_t>(b)});
-            RunItems(item.bodies[b], cur, f, ctx, spawned, alive);
+            RunItems(item.bodies[ChooseCase(item, cur, f)], cur, f, ctx, spawned, alive);
             break;
         }
         }

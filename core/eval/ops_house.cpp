@@ -115,15 +115,7 @@ bool Run::MeasureItems(const CSuccessor &succ, Shape &cur, const Frame &f, Measu
             continue;
         }
         case CItem::Kind::Case: {
-            size_t b = item.conditions.size();
-            for (size_t i = 0; i < item.conditions.size(); ++i) {
-                if (AsBool(Eval(item.conditions[i], cur, f), item.conditions[i].loc,
-                           "case condition")) {
-                    b = i;
-                    break;
-                }
-            }
-            if (MeasureItems(item.bodies[b], cur, f, ctx, out)) return true;
+            if (MeasureItems(item.bodies[ChooseCase(item, cur, f)], cur, f, ctx, out)) return true;
             continue;
         }
         case CItem::Kind::Op: break;

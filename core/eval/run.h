@@ -164,6 +164,8 @@ class Run {
     const Value &AttrValue(int32_t slot, const Shape &s);
     void EvaluateAttr(int32_t slot);
     int32_t Choose(const std::vector<double> &thresholds, int32_t site, Shape &s);
+    // The branch of a case block (its conditions in order; else last).
+    size_t ChooseCase(const CItem &item, Shape &cur, const Frame &f);
 
     // Successors
     void RunItems(const CSuccessor &succ, Shape &cur, const Frame &f, Ctx &ctx, bool &spawned,

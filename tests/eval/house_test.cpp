@@ -10,9 +10,14 @@
 #include "core/eval/compile.h"
 #include "core/eval/interpreter.h"
 #include "core/lang/parser.h"
+#include "tests/eval/eval_test_util.h"
 
 namespace coniectura::eval {
 namespace {
+
+using testing::Compile;
+using testing::Lot;
+using testing::Mass;
 
 constexpr double kEps = 1e-9;
 constexpr int kSeeds = 150;
@@ -24,22 +29,7 @@ Program Load(const std::string &relative) {
     return std::move(*p);
 }
 
-Program Compile(const std::string &source) {
-    base::DiagnosticSink sink;
-    std::optional<lang::Module> m = lang::Parse(source, "test.cga", sink);
-    EXPECT_TRUE(m) << sink.ToString();
-    std::optional<Program> p = CompileModule(*m, sink);
-    EXPECT_TRUE(p) << sink.ToString();
-    return std::move(*p);
-}
 
-InitialShape Lot(double w, double d) {
-    InitialShape s;
-    s.name = "Lot";
-    s.scope.size = glm::dvec3(w, 0, d);
-    s.geometry = geom::Geometry::MakeRect(1);
-    return s;
-}
 
 DeriveResult Derive(const Program &p, uint64_t seed, bool meshes = false) {
     Interpreter interp(p);

@@ -3,26 +3,16 @@
 #include "core/eval/compile.h"
 #include "core/eval/interpreter.h"
 #include "core/lang/parser.h"
+#include "tests/eval/eval_test_util.h"
 
 namespace coniectura::eval {
 namespace {
 
-Program Compile(const std::string &source) {
-    base::DiagnosticSink sink;
-    std::optional<lang::Module> m = lang::Parse(source, "test.cga", sink);
-    EXPECT_TRUE(m) << sink.ToString();
-    std::optional<Program> p = CompileModule(*m, sink);
-    EXPECT_TRUE(p) << sink.ToString();
-    return std::move(*p);
-}
+using testing::Compile;
+using testing::Lot;
+using testing::Mass;
 
-InitialShape Mass(double w, double d, double h) {
-    InitialShape s;
-    s.name = "Mass";
-    s.scope.size = glm::dvec3(w, h, d);
-    s.geometry = geom::Geometry::MakeBox();
-    return s;
-}
+
 
 DeriveResult Derive(const Program &p, uint64_t seed, bool choices = false) {
     Interpreter interp(p);

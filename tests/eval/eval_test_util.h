@@ -1,0 +1,43 @@
+#pragma once
+
+// What the eval tests share: compiling rule text, and initial shapes.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+
+#include "core/eval/compile.h"
+#include "core/eval/interpreter.h"
+#include "core/lang/parser.h"
+
+namespace coniectura::eval::testing {
+
+// The program of rule text ("test.cga"); a failure to compile fails the test.
+inline Program Compile(const std::string &source) {
+    base::DiagnosticSink sink;
+    std::optional<lang::Module> m = lang::Parse(source, "test.cga", sink);
+    EXPECT_TRUE(m) << sink.ToString();
+    std::optional<Program> p = m ? CompileModule(*m, sink) : std::nullopt;
+    EXPECT_TRUE(p) << sink.ToString();
+    return p ? std::move(*p) : Program{};
+}
+
+// A lot w wide (x) and d deep (z), in the ground plane.
+inline InitialShape Lot(double w, double d) {
+    InitialShape s;
+    s.name = "Lot";
+    s.scope.size = glm::dvec3(w, 0, d);
+    s.geometry = geom::Geometry::MakeRect(1);
+    return s;
+}
+
+// A mass w wide (x), d deep (z), h high (y).
+inline InitialShape Mass(double w, double d, double h) {
+    InitialShape s;
+    s.name = "Mass";
+    s.scope.size = glm::dvec3(w, h, d);
+    s.geometry = geom::Geometry::MakeBox();
+    return s;
+}
+
+}  // namespace coniectura::eval::testing
