@@ -761,6 +761,11 @@ void Compiler::CompileOp(const SuccessorItem &item, const OpSignature &sig, int3
             }
             int32_t sym = k == "street" && i == 1 ? -1 : Symbol(k);
             (i == 0 ? out.iarg : out.iarg2) = sym;
+            if (sym >= 0 && !units_[u].rules.count(k)) {
+                sink_.Warning(item.args[i]->loc, "connect(): no rule '" + k +
+                                                     "' in this file: a connection names rooms "
+                                                     "or containers by their rules");
+            }
         }
         if (n == 4) {
             sink_.Error(item.loc, "connect(): give both the opening's width and height");

@@ -677,6 +677,15 @@ void Run::FinishHouse(const FileLoc &loc) {
                                    "long enough for the opening"});
     }
     std::vector<int> unreachable = geom::UnreachableRooms(plan);
+    static constexpr const char *kSides[] = {"front", "right", "back", "left"};
+    for (size_t w = 0; w < plan.windows.size(); ++w) {
+        const geom::PlanWindow &win = plan.windows[w];
+        if (win.placed) continue;
+        res_.violations.push_back({base::Severity::Warning, house->windowLocs[w],
+                                   std::string("window(") + kSides[win.side & 3] + "): room '" +
+                                       plan.rooms[win.room].label +
+                                       "' has no outside wall there long and high enough"});
+    }
     res_.reports.push_back({"house.rooms", static_cast<double>(nRooms), initialIndex_});
     res_.reports.push_back({"house.unmetConnections", static_cast<double>(unmet), initialIndex_});
     res_.reports.push_back(

@@ -252,6 +252,32 @@ TEST(HouseLayout, SameSeedSameHouse) {
     EXPECT_EQ(a.model.mesh.positions, b.model.mesh.positions);
 }
 
+// Explicit dimensions (a reconstruction from the ruins) override the
+// Vitruvian ones; what depends on them follows.
+TEST(HouseLayout, ExplicitDimensionsOverrideVitruvius) {
+    Program p = Load("rules/conimbriga/domus.cga");
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+        Interpreter interp(p);
+        DeriveOptions o;
+        o.seed = seed;
+        o.buildMeshes = false;
+        AttrOverride width;
+        width.slot = p.attrByName.at("atriumW");
+        width.expr.literal = 7.25;  // measured on site, say
+        o.overrides.push_back(width);
+        DeriveResult r = interp.Derive({Lot(40, 60)}, o);
+        ASSERT_TRUE(r.ok) << r.failure.ToString();
+        CheckPlan(r.plans[0], seed);
+        const geom::PlanRoom *atrium = Room(r.plans[0], "Atrium");
+        const geom::PlanRoom *tablinum = Room(r.plans[0], "Tablinum");
+        ASSERT_TRUE(atrium && tablinum);
+        EXPECT_NEAR(atrium->max.x - atrium->min.x, 7.25, kEps);
+        EXPECT_NEAR(atrium->max.y - atrium->min.y, Attr(p, r, "atriumL"), kEps);
+        EXPECT_NEAR(atrium->height, 7.25 * 3 / 4, kEps);
+        EXPECT_NEAR(tablinum->max.x - tablinum->min.x, TablinumWidth(7.25), kEps);
+    }
+}
+
 // The shuffled wings put the ala in different places.
 TEST(HouseLayout, PermutationsVaryAcrossHypotheses) {
     Program p = Load("rules/conimbriga/domus.cga");
