@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -118,61 +117,20 @@ class Canvas {
     bool aa_;
 };
 
-// --- Plan geometry (as core/export/plan_svg.cpp draws it) ----------------------------------
-
-struct Box2 {
-    glm::dvec2 min{std::numeric_limits<double>::infinity()};
-    glm::dvec2 max{-std::numeric_limits<double>::infinity()};
-    void Add(glm::dvec2 p) { min = glm::min(min, p), max = glm::max(max, p); }
-    bool Empty() const { return !(min.x <= max.x && min.y <= max.y); }
-};
-
-double Thickness(const geom::FloorPlan &plan, const geom::WallSegment &w) {
-    return w.thickness > 0 ? w.thickness : plan.wallThickness;
-}
-
-Box2 PlanBounds(const geom::FloorPlan &plan) {
-    Box2 b;
-    for (const geom::PlanRoom &r : plan.rooms) b.Add(r.min), b.Add(r.max);
-    for (const geom::WallSegment &w : plan.walls) {
-        glm::dvec2 h(Thickness(plan, w) / 2);
-        for (glm::dvec2 p : {w.a, w.b}) b.Add(p - h), b.Add(p + h);
-    }
-    return b;
-}
-
-// The round length of the scale bar nearest (in ratio) to `target` metres: 1, 2 or 5 ×
-// 10^k, as a number and as text ("2", "0.5", "10").
-std::pair<double, std::string> RoundLength(double target) {
-    int e = static_cast<int>(std::floor(std::log10(std::max(target, 1e-6))));
-    std::pair<double, std::string> best;
-    double bestRatio = std::numeric_limits<double>::infinity();
-    for (int k = e - 1; k <= e + 1; ++k) {
-        for (int m : {1, 2, 5}) {
-            double v = m * std::pow(10.0, k);
-            double ratio = std::max(v / target, target / v);
-            if (ratio >= bestRatio) continue;
-            bestRatio = ratio;
-            // Written from the digits, so the text is exact ("0.2", never 0.2000000004).
-            best = {v, k >= 0 ? std::to_string(m) + std::string(size_t(k), '0')
-                              : "0." + std::string(size_t(-k - 1), '0') + std::to_string(m)};
-        }
-    }
-    return best;
-}
+// --- Layout --------------------------------------------------------------------------------
 
 // Sizes of the bands around the plan, pixels.
 constexpr int kTitleSize = 14, kTitleBand = 22, kSmallText = 11, kBottomBand = 30;
 
 struct Layout {
     PlanImageLayout map;
-    Box2 bounds;
+    geom::PlanBox bounds;
     double bandTop = 0;  // the first row under the plan
 };
 
 Layout MakeLayout(const geom::FloorPlan &plan, const PlanImageOptions &o) {
     Layout l;
-    l.bounds = PlanBounds(plan);
+    l.bounds = geom::PlanDrawingBounds(plan);
     l.map.uLeftward = o.viewFromAbove && glm::determinant(plan.frame.axes) < 0;
     if (l.bounds.Empty()) return l;
     double titleH = o.title.empty() ? 0 : kTitleBand;
@@ -216,7 +174,7 @@ struct Painter {
                       : align == TextAlign::Center ? x - m.width / 2.0
                                                    : x - m.width;
         canvas.Stamp(m, static_cast<int>(std::lround(left)), static_cast<int>(std::lround(y)),
-                     ToRgb(o.ink));
+                     ToRgb(o.palette.ink));
     }
 
     // The longest prefix of `text` (whole UTF-8 characters) with "..." whose ink fits
@@ -241,7 +199,7 @@ struct Painter {
     }
 
     void Rooms() {
-        Rgb fill = ToRgb(o.roomFill), outline = ToRgb(o.roomOutline);
+        Rgb fill = ToRgb(o.palette.roomFill), outline = ToRgb(o.palette.roomOutline);
         for (const geom::PlanRoom &r : plan.rooms) {
             glm::dvec2 p = P(r.min), q = P(r.max);
             canvas.Rect(glm::min(p, q), glm::max(p, q), fill);
@@ -277,27 +235,30 @@ struct Painter {
     }
 
     void Walls() {
-        Rgb dark = ToRgb(o.wall), ink = ToRgb(o.ink);
+        Rgb dark = ToRgb(o.palette.wall), ink = ToRgb(o.palette.ink);
         double s = l.map.pixelsPerMetre;
         for (const geom::WallSegment &w : plan.walls) {
             double length = glm::length(w.b - w.a);
             if (!(length > 0)) continue;
             glm::dvec2 dir = (w.b - w.a) / length, left(-dir.y, dir.x);
-            double t = Thickness(plan, w);
+            double t = geom::DrawnWallThickness(plan, w);
             auto at = [&](double along, double across = 0) {
                 return P(w.a + dir * along + left * across);
             };
-            // Pieces between the openings; the segment's own ends reach half a thickness
-            // further so outside corners close (as in plan_svg.cpp).
-            double from = -t / 2;
-            auto piece = [&](double a, double b) {
-                if (b > a + 1e-9)
-                    canvas.Box(at((a + b) / 2), D(dir), (b - a) / 2 * s, t / 2 * s, dark);
+            // The solid pieces, as plan_svg.cpp draws them. Each goes on right before the
+            // mark of the opening it runs up to, so where anti-aliased edges share pixels a
+            // mark lies over the piece before it and under the one after it.
+            std::vector<geom::WallSpan> pieces = geom::WallPieces(w);
+            size_t next = 0;
+            auto piece = [&] {
+                const geom::WallSpan &p = pieces[next++];
+                canvas.Box(at((p.from + p.to) / 2), D(dir), (p.to - p.from) / 2 * s, t / 2 * s,
+                           dark);
             };
-            for (const geom::WallOpening &op : w.openings) {
+            for (size_t i = 0; i < w.openings.size(); ++i) {
+                const geom::WallOpening &op = w.openings[i];
                 double a = std::clamp(op.from, 0.0, length), b = std::clamp(op.to, 0.0, length);
-                piece(from, a);
-                from = std::max(from, b);
+                if (next < pieces.size() && pieces[next].endsAt == static_cast<int>(i)) piece();
                 if (!(b > a)) continue;
                 if (op.window >= 0) {
                     for (double across : {-t / 4, t / 4})
@@ -313,12 +274,12 @@ struct Painter {
                     canvas.Arc(hinge, r, (tip - hinge) / r, (shut - hinge) / r, 1.0, ink);
                 }
             }
-            piece(from, length + t / 2);
+            if (next < pieces.size()) piece();  // the last, up to b
         }
     }
 
     void Unmet() {
-        Rgb red = ToRgb(o.unmet);
+        Rgb red = ToRgb(o.palette.unmet);
         int rooms = static_cast<int>(plan.rooms.size());
         auto centre = [&](int i) { return (plan.rooms[i].min + plan.rooms[i].max) / 2.0; };
         for (const geom::PlanConnection &c : plan.connections) {
@@ -334,9 +295,9 @@ struct Painter {
     }
 
     void Scale() {
-        auto [metres, digits] = RoundLength((l.bounds.max.x - l.bounds.min.x) / 5);
+        auto [metres, digits] = geom::ScaleBarLength((l.bounds.max.x - l.bounds.min.x) / 5);
         std::string text = digits + " m";
-        Rgb ink = ToRgb(o.ink);
+        Rgb ink = ToRgb(o.palette.ink);
         double x = o.margin, y = l.bandTop + 14, len = metres * l.map.pixelsPerMetre;
         canvas.Rect({x, y}, {x + len, y + 4}, ink);
         canvas.Rect({x, y - 3}, {x + 1, y + 7}, ink);
@@ -346,7 +307,7 @@ struct Painter {
     }
 
     void Axes() {
-        Rgb ink = ToRgb(o.ink);
+        Rgb ink = ToRgb(o.palette.ink);
         double right = o.width - o.margin;
         // The v arrow points down (to the front): its origin near the top of the band.
         glm::dvec2 origin(right - (l.map.uLeftward ? 10 : 30), l.bandTop + 8);
@@ -417,7 +378,7 @@ Image8 DrawPlan(const geom::FloorPlan &plan, const PlanImageOptions &o, PlanText
     PlanTextCache ownCache;
     Layout l = MakeLayout(plan, o);
     Painter paint{plan, o, l, Canvas(img, o.antiAlias), cache ? *cache : ownCache, textError};
-    paint.canvas.Clear(ToRgb(o.background));
+    paint.canvas.Clear(ToRgb(o.palette.background));
     if (!o.title.empty()) {
         std::string title = o.title;
         if (paint.Ink(title, kTitleSize).width > o.width - 2 * o.margin)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/geom/floor_plan.h"
+#include "core/geom/plan_drawing.h"
 #include "render/image.h"
 #include "render/text.h"
 
@@ -40,13 +41,7 @@ struct PlanImageOptions {
     // minLabelSize high. Text is set with DrawText (Latin-1 is safe) and centred on its ink.
     int maxLabelSize = 14, minLabelSize = 8;
     std::string font = kDefaultFont;
-    // sRGB colours in [0,1], as in PlanSvgOptions.
-    glm::vec3 background{1.0f, 1.0f, 1.0f};
-    glm::vec3 roomFill{0.953f, 0.933f, 0.894f};
-    glm::vec3 roomOutline{0.72f, 0.69f, 0.63f};  // drawn only when the plan has no walls
-    glm::vec3 wall{0.17f, 0.17f, 0.17f};
-    glm::vec3 unmet{0.84f, 0.15f, 0.16f};
-    glm::vec3 ink{0.1f, 0.1f, 0.1f};  // text, marks, scale bar, arrows
+    geom::PlanPalette palette;  // the colours, the same as exporter::PlanSvgOptions'
 };
 
 // Where the plan lands in the image. Pixel coordinates are continuous: pixel (i, j) covers

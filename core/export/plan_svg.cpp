@@ -4,9 +4,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/export/color.h"
@@ -108,75 +108,11 @@ std::string Hex(const glm::vec3 &c) {
     return ColorHex(glm::vec4(c, 1.0f));
 }
 
-// --- Plan geometry -------------------------------------------------------------------------
-
-struct Box2 {
-    glm::dvec2 min{std::numeric_limits<double>::infinity()};
-    glm::dvec2 max{-std::numeric_limits<double>::infinity()};
-    void Add(glm::dvec2 p) { min = glm::min(min, p), max = glm::max(max, p); }
-    bool Empty() const { return !(min.x <= max.x && min.y <= max.y); }
-};
-
-double Thickness(const geom::FloorPlan &plan, const geom::WallSegment &w) {
-    return w.thickness > 0 ? w.thickness : plan.wallThickness;  // walls built before it was set
-}
-
-// The rooms and the walls' full thickness: what the drawing must hold.
-Box2 PlanBounds(const geom::FloorPlan &plan) {
-    Box2 b;
-    for (const geom::PlanRoom &r : plan.rooms) b.Add(r.min), b.Add(r.max);
-    for (const geom::WallSegment &w : plan.walls) {
-        glm::dvec2 h(Thickness(plan, w) / 2);
-        for (glm::dvec2 p : {w.a, w.b}) b.Add(p - h), b.Add(p + h);
-    }
-    return b;
-}
-
-// Distances along a wall segment.
-struct Span {
-    double from, to;
-};
-
-// The pieces of wall between the openings. The segment's own ends are extended by half the
-// thickness: rooms meet on the centre lines, so without it every outside corner would show
-// a notch of (t/2)². Collinear neighbours overlap by the same amount, which fill hides.
-std::vector<Span> WallPieces(const geom::WallSegment &w, double length, double thickness) {
-    std::vector<Span> pieces;
-    double at = -thickness / 2;
-    for (const geom::WallOpening &o : w.openings) {
-        double from = std::clamp(o.from, 0.0, length), to = std::clamp(o.to, 0.0, length);
-        if (from > at + 1e-9) pieces.push_back({at, from});
-        at = std::max(at, to);
-    }
-    if (length + thickness / 2 > at + 1e-9) pieces.push_back({at, length + thickness / 2});
-    return pieces;
-}
-
-// The round length of the scale bar nearest (in ratio) to `target` metres: 1, 2 or 5 ×
-// 10^k, as a number and as text ("2", "0.5", "10").
-std::pair<double, std::string> RoundLength(double target) {
-    int e = static_cast<int>(std::floor(std::log10(std::max(target, 1e-6))));
-    std::pair<double, std::string> best;
-    double bestRatio = std::numeric_limits<double>::infinity();
-    for (int k = e - 1; k <= e + 1; ++k) {
-        for (int m : {1, 2, 5}) {
-            double v = m * std::pow(10.0, k);
-            double ratio = std::max(v / target, target / v);
-            if (ratio >= bestRatio) continue;
-            bestRatio = ratio;
-            // Written from the digits, so the text is exact ("0.2", never 0.2000000004).
-            best = {v, k >= 0 ? std::to_string(m) + std::string(size_t(k), '0')
-                              : "0." + std::string(size_t(-k - 1), '0') + std::to_string(m)};
-        }
-    }
-    return best;
-}
-
 // Plan metres to SVG user units, with the orientation of plan_svg.h.
 struct View {
-    double scale = 1;    // user units per metre
-    glm::dvec2 topLeft;  // where the plan's bounding box starts on the page
-    Box2 bounds;         // of the plan, metres
+    double scale = 1;      // user units per metre
+    glm::dvec2 topLeft;    // where the plan's bounding box starts on the page
+    geom::PlanBox bounds;  // of the plan, metres
     bool uLeftward = false;
 
     glm::dvec2 operator()(glm::dvec2 uv) const {
@@ -223,7 +159,7 @@ struct WallFrame {
         double length = glm::length(w.b - w.a);
         if (!(length > 0)) return std::nullopt;
         glm::dvec2 dir = (w.b - w.a) / length;
-        return WallFrame{w.a, dir, {-dir.y, dir.x}, length, Thickness(plan, w)};
+        return WallFrame{w.a, dir, {-dir.y, dir.x}, length, geom::DrawnWallThickness(plan, w)};
     }
     glm::dvec2 At(double along, double across = 0) const { return a + dir * along + left * across; }
     std::array<glm::dvec2, 4> Band(double from, double to, double halfWidth) const {
@@ -254,8 +190,8 @@ void AppendRooms(std::string &svg, const geom::FloorPlan &plan, const View &view
     // outline only shows a plan without walls: with them it would cross every gap.
     bool walls = !plan.walls.empty();
     double inset = walls ? plan.wallThickness * view.scale : 0.0;
-    svg += "<g class=\"rooms\" fill=\"" + Hex(o.roomFill) + "\" stroke=\"" +
-           (walls ? std::string("none") : Hex(o.roomOutline)) + "\" stroke-width=\"1\">\n";
+    svg += "<g class=\"rooms\" fill=\"" + Hex(o.palette.roomFill) + "\" stroke=\"" +
+           (walls ? std::string("none") : Hex(o.palette.roomOutline)) + "\" stroke-width=\"1\">\n";
     for (const geom::PlanRoom &r : plan.rooms) {
         glm::dvec2 p = view(r.min), q = view(r.max);
         glm::dvec2 lo = glm::min(p, q), hi = glm::max(p, q);
@@ -271,7 +207,8 @@ void AppendRooms(std::string &svg, const geom::FloorPlan &plan, const View &view
             glm::dvec2 c = (lo + hi) / 2.0;
             svg += "<text class=\"label\" x=\"" + Num(c.x) + "\" y=\"" + Num(c.y) +
                    "\" dy=\"0.35em\" text-anchor=\"middle\" font-size=\"" + Num(size) +
-                   "\" fill=\"" + Hex(o.ink) + "\" stroke=\"none\">" + Escape(text) + "</text>";
+                   "\" fill=\"" + Hex(o.palette.ink) + "\" stroke=\"none\">" + Escape(text) +
+                   "</text>";
         }
         svg += "</g>\n";
     }
@@ -280,12 +217,12 @@ void AppendRooms(std::string &svg, const geom::FloorPlan &plan, const View &view
 
 void AppendWalls(std::string &svg, const geom::FloorPlan &plan, const View &view,
                  const PlanSvgOptions &o) {
-    svg += "<g class=\"walls\" fill=\"" + Hex(o.wall) + "\" stroke=\"none\">\n";
+    svg += "<g class=\"walls\" fill=\"" + Hex(o.palette.wall) + "\" stroke=\"none\">\n";
     for (size_t i = 0; i < plan.walls.size(); ++i) {
         std::optional<WallFrame> frame = WallFrame::Of(plan, plan.walls[i]);
         if (!frame) continue;
         const WallFrame &f = *frame;
-        for (const Span &s : WallPieces(plan.walls[i], f.length, f.thickness)) {
+        for (const geom::WallSpan &s : geom::WallPieces(plan.walls[i])) {
             std::array<glm::dvec2, 4> c = f.Band(s.from, s.to, f.thickness / 2);
             for (glm::dvec2 &p : c) p = view(p);
             svg += Quad(c, " class=\"wall\" data-wall=\"" + std::to_string(i) + "\"") + "\n";
@@ -296,8 +233,8 @@ void AppendWalls(std::string &svg, const geom::FloorPlan &plan, const View &view
 
 void AppendOpenings(std::string &svg, const geom::FloorPlan &plan, const View &view,
                     const PlanSvgOptions &o) {
-    svg +=
-        "<g class=\"openings\" fill=\"none\" stroke=\"" + Hex(o.ink) + "\" stroke-width=\"1\">\n";
+    svg += "<g class=\"openings\" fill=\"none\" stroke=\"" + Hex(o.palette.ink) +
+           "\" stroke-width=\"1\">\n";
     for (size_t i = 0; i < plan.walls.size(); ++i) {
         const geom::WallSegment &w = plan.walls[i];
         std::optional<WallFrame> frame = WallFrame::Of(plan, w);
@@ -350,7 +287,7 @@ void AppendOpenings(std::string &svg, const geom::FloorPlan &plan, const View &v
 }
 
 void AppendUnmet(std::string &svg, const geom::FloorPlan &plan, const View &view,
-                 const Box2 &bounds, const PlanSvgOptions &o) {
+                 const geom::PlanBox &bounds, const PlanSvgOptions &o) {
     auto centre = [&](int room) { return (plan.rooms[room].min + plan.rooms[room].max) / 2.0; };
     int rooms = static_cast<int>(plan.rooms.size());
     std::string body;
@@ -371,16 +308,16 @@ void AppendUnmet(std::string &svg, const geom::FloorPlan &plan, const View &view
                 "\" stroke-width=\"2\"/></g>\n";
     }
     if (body.empty()) return;
-    svg += "<g class=\"unmet-connections\" fill=\"none\" stroke=\"" + Hex(o.unmet) +
+    svg += "<g class=\"unmet-connections\" fill=\"none\" stroke=\"" + Hex(o.palette.unmet) +
            "\" stroke-width=\"1.5\">\n" + body + "</g>\n";
 }
 
 // The scale bar, its top left corner at `at`: a bar with end ticks, then its length.
 void AppendScale(std::string &svg, double planWidth, double scale, glm::dvec2 at,
                  const PlanSvgOptions &o) {
-    auto [metres, text] = RoundLength(planWidth / 5);
+    auto [metres, text] = geom::ScaleBarLength(planWidth / 5);
     double len = metres * scale;
-    std::string ink = Hex(o.ink);
+    std::string ink = Hex(o.palette.ink);
     svg += "<g class=\"scale\" data-metres=\"" + text + "\" fill=\"" + ink + "\">";
     svg += "<rect x=\"" + Num(at.x) + "\" y=\"" + Num(at.y) + "\" width=\"" + Num(len) +
            "\" height=\"4\"/>";
@@ -393,7 +330,8 @@ void AppendScale(std::string &svg, double planWidth, double scale, glm::dvec2 at
 // Arrows of +u and +v from `origin` (page units), each with its letter.
 void AppendAxes(std::string &svg, const View &view, glm::dvec2 origin, const PlanSvgOptions &o) {
     constexpr double kLength = 22;
-    svg += "<g class=\"axes\" stroke=\"" + Hex(o.ink) + "\" fill=\"none\" stroke-width=\"1\">";
+    svg +=
+        "<g class=\"axes\" stroke=\"" + Hex(o.palette.ink) + "\" fill=\"none\" stroke-width=\"1\">";
     struct Axis {
         glm::dvec2 dir;
         const char *name;
@@ -406,7 +344,7 @@ void AppendAxes(std::string &svg, const View &view, glm::dvec2 origin, const Pla
         glm::dvec2 label = tip + a.dir * 7.0;
         svg += "<text x=\"" + Num(label.x) + "\" y=\"" + Num(label.y) +
                "\" dy=\"0.35em\" text-anchor=\"middle\" font-size=\"11\" stroke=\"none\" fill=\"" +
-               Hex(o.ink) + "\">" + a.name + "</text>";
+               Hex(o.palette.ink) + "\">" + a.name + "</text>";
     }
     svg += "</g>\n";
 }
@@ -414,7 +352,7 @@ void AppendAxes(std::string &svg, const View &view, glm::dvec2 origin, const Pla
 }  // namespace
 
 std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
-    Box2 bounds = PlanBounds(plan);
+    geom::PlanBox bounds = geom::PlanDrawingBounds(plan);
     bool empty = bounds.Empty();
     if (empty) bounds.min = bounds.max = glm::dvec2(0);
     glm::dvec2 size = bounds.max - bounds.min;
@@ -445,10 +383,11 @@ std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
            (view.uLeftward ? "left" : "right") +
            (o.viewFromAbove ? " (seen from above)." : " (a u-v chart).") + "</desc>\n";
     svg += "<rect class=\"background\" width=\"" + Num(width) + "\" height=\"" + Num(height) +
-           "\" fill=\"" + Hex(o.background) + "\"/>\n";
+           "\" fill=\"" + Hex(o.palette.background) + "\"/>\n";
     if (!o.title.empty()) {
         svg += "<text class=\"title\" x=\"" + Num(margin) + "\" y=\"" + Num(margin + 15) +
-               "\" font-size=\"16\" fill=\"" + Hex(o.ink) + "\">" + Escape(o.title) + "</text>\n";
+               "\" font-size=\"16\" fill=\"" + Hex(o.palette.ink) + "\">" + Escape(o.title) +
+               "</text>\n";
     }
     if (!empty) {
         AppendRooms(svg, plan, view, o);

@@ -13,10 +13,11 @@
 //   <g class="room" data-key data-label>  per room: its rectangle (to the wall centre lines),
 //                                        filled lightly (outlined only when the plan has no
 //                                        walls), and its label centred in it;
-//   <rect class="wall" data-wall>        per piece of wall between openings: the wall's
-//                                        thickness along its centre line, each end of the
-//                                        segment extended by half the thickness so corners
-//                                        close (a <polygon> for an oblique wall);
+//   <rect class="wall" data-wall>        per piece of wall between openings (geom::
+//                                        WallPieces): the wall's thickness along its centre
+//                                        line, the segment's ends extended by its extendA and
+//                                        extendB so corners close while collinear neighbours
+//                                        only meet (a <polygon> for an oblique wall);
 //   <g class="opening door|passage|curtain|window" data-wall data-connection|data-window>
 //                                        per opening: an unfilled rect over the gap (for
 //                                        CSS) and its mark — an exterior door's leaf and
@@ -33,10 +34,10 @@
 // (title, labels, keys, declared connections) is XML-escaped; invalid UTF-8 and control
 // characters become U+FFFD. The same plan and options always give the same bytes.
 
-#include <glm/glm.hpp>
 #include <string>
 
 #include "core/geom/floor_plan.h"
+#include "core/geom/plan_drawing.h"
 
 namespace coniectura::exporter {
 
@@ -56,13 +57,7 @@ struct PlanSvgOptions {
     // when the room is not even minLabelSize high). The full label stays in the room's
     // <title>.
     double maxLabelSize = 14.0, minLabelSize = 6.0;
-    // sRGB colours in [0,1].
-    glm::vec3 background{1.0f, 1.0f, 1.0f};
-    glm::vec3 roomFill{0.953f, 0.933f, 0.894f};
-    glm::vec3 roomOutline{0.72f, 0.69f, 0.63f};  // drawn only when the plan has no walls
-    glm::vec3 wall{0.17f, 0.17f, 0.17f};
-    glm::vec3 unmet{0.84f, 0.15f, 0.16f};
-    glm::vec3 ink{0.1f, 0.1f, 0.1f};  // text, marks, scale bar, arrows
+    geom::PlanPalette palette;  // the colours, the same as render::PlanImageOptions'
 };
 
 // The SVG document of `plan`. Walls are read from plan.walls as they are (draw after

@@ -333,6 +333,33 @@ TEST(PlanSvg, OpeningMarksByKind) {
     }
 }
 
+TEST(PlanSvg, WallEndsReachAsFarAsExtendAAndExtendB) {
+    // The back wall (5) runs from (10, 0) to (0, 0) with a window from 4.5 to 5.5 m along it.
+    // Built by hand its ends stop at the end points; extendA/extendB carry them on, as
+    // BuildWalls does at ends no collinear wall continues (here: the house's corners).
+    geom::FloorPlan plan = SmallHouse();
+    PlanSvgOptions o;
+    o.pixelsPerMetre = 50;
+    // The pieces' u ranges on the page (x = 16 at u = −0.225, 50 units a metre).
+    auto expectPieces = [&](const std::vector<std::pair<double, double>> &u) {
+        std::vector<const Node *> rects;
+        for (const Node *n : Parse(PlanSvg(plan, o)).WithClass("wall"))
+            if (n->Attr("data-wall") == "5") rects.push_back(n);
+        ASSERT_EQ(rects.size(), u.size());
+        for (size_t i = 0; i < u.size(); ++i) {
+            EXPECT_NEAR(Number(*rects[i], "x"), 16 + (u[i].first + 0.225) * 50, 0.01) << i;
+            EXPECT_NEAR(Number(*rects[i], "width"), (u[i].second - u[i].first) * 50, 0.01) << i;
+            EXPECT_NEAR(Number(*rects[i], "y"), 16, 0.01);  // v from −0.225: the full thickness
+            EXPECT_NEAR(Number(*rects[i], "height"), 22.5, 0.01);
+        }
+    };
+    expectPieces({{5.5, 10}, {0, 4.5}});
+    plan.walls[5].extendA = 0.225;  // past a, to u = 10.225
+    expectPieces({{5.5, 10.225}, {0, 4.5}});
+    plan.walls[5].extendB = 0.225;  // past b, to u = −0.225
+    expectPieces({{5.5, 10.225}, {-0.225, 4.5}});
+}
+
 TEST(PlanSvg, StreetDoorSwingsIntoItsRoom) {
     // The street door is in Fauces' front wall (v = 12, the bottom edge of its rectangle),
     // hinged 0.55 m along the wall from u = 4. Seen from above, u = 4 is Fauces' left edge

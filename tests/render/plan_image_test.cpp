@@ -160,7 +160,7 @@ TEST(PlanImage, RoomsWallsAndGaps) {
         o.antiAlias = aa;
         Image8 img = DrawPlan(plan, o);
         PlanImageLayout layout = LayoutPlanImage(plan, o);
-        Px fill = Quantized(o.roomFill);
+        Px fill = Quantized(o.palette.roomFill);
         // Away from the labels, which sit at the room centres.
         EXPECT_EQ(At(img, layout, {2.5, 2}), fill);  // Atrium
         EXPECT_EQ(At(img, layout, {9, 11}), fill);   // Taberna
@@ -191,9 +191,28 @@ TEST(PlanImage, RoomsWallsAndGaps) {
         EXPECT_LT(cross.g, 110);
         EXPECT_LT(cross.b, 110);
         if (!aa) {
-            EXPECT_EQ(cross, Quantized(o.unmet));
+            EXPECT_EQ(cross, Quantized(o.palette.unmet));
         }
     }
+}
+
+TEST(PlanImage, WallEndsReachAsFarAsExtendAAndExtendB) {
+    // The back left corner of the house, (0, 0), where wall 5 (from (10, 0)) ends and wall 6
+    // (to (0, 8)) starts. Built by hand, the walls stop at their end points and leave the
+    // outside quarter of the corner (u, v < 0) open; extended by half the thickness, as
+    // BuildWalls extends ends no collinear wall continues, they close it.
+    geom::FloorPlan plan = SmallHouse();
+    PlanImageOptions o;
+    o.antiAlias = false;
+    PlanImageLayout layout = LayoutPlanImage(plan, o);
+    const glm::dvec2 corner(-0.15, -0.15), alongBack(0.5, -0.15), alongSide(-0.15, 0.5);
+    Image8 open = DrawPlan(plan, o);
+    EXPECT_EQ(At(open, layout, corner), Quantized(o.palette.background));
+    EXPECT_TRUE(Dark(At(open, layout, alongBack)));
+    EXPECT_TRUE(Dark(At(open, layout, alongSide)));
+    plan.walls[5].extendB = 0.225;
+    plan.walls[6].extendA = 0.225;
+    EXPECT_EQ(Quantized(o.palette.wall), At(DrawPlan(plan, o), layout, corner));
 }
 
 TEST(PlanImage, LabelsTitleAndScaleAreDrawn) {
@@ -227,7 +246,7 @@ TEST(PlanImage, LabelsTitleAndScaleAreDrawn) {
     EXPECT_EQ(inkIn(without, 0, bandTop, 200, 512), 0);
     EXPECT_GT(inkIn(without, 200, bandTop, 512, bandTop + 30), 20);  // arrows and letters
     EXPECT_EQ(inkIn(without, 0, bandTop + 30, 512, 512), 0);         // the bottom margin
-    EXPECT_EQ(At(without, layout, {5, 4}), Quantized(o.roomFill));
+    EXPECT_EQ(At(without, layout, {5, 4}), Quantized(o.palette.roomFill));
 
     o.showLabels = true;
     o.font = "/nonexistent/font.ttf";
@@ -303,7 +322,7 @@ TEST(PlanImage, EmptyPlanAndPlanWithoutWalls) {
     plan.walls.clear();
     Image8 img = DrawPlan(plan, o);
     PlanImageLayout layout = LayoutPlanImage(plan, o);
-    EXPECT_EQ(At(img, layout, {2.5, 2}), Quantized(o.roomFill));
+    EXPECT_EQ(At(img, layout, {2.5, 2}), Quantized(o.palette.roomFill));
     EXPECT_FALSE(Dark(At(img, layout, {10, 4})));  // an outline, not a wall
 }
 
