@@ -200,15 +200,28 @@ Measured Run::MeasurePack(const CItem &item, Shape &cur, const Frame &f, Measure
 // ---------------------------------------------------------------------------
 // pack
 
-namespace {
-
 struct PackPart {
     const CItem *shape = nullptr;  // the part's rule call or leaf
     int32_t node = -1;
     std::vector<Value> args;
     Measured measured;
+    bool filler = false;
+    int copies = 1;                            // fillers: how many fill the space left
     double length = 0, cross = 0, offset = 0;  // along, across, offset across
 };
+
+// One pack being laid out: its axes, its size, its parts.
+struct PackLayout {
+    int a = 0, c = 2, flat = 1;  // along, across, and the axis its shape is flat on
+    PackAlign align = PackAlign::Stretch;
+    double length = 0, cross = 0;  // the container's size along and across
+    double start = 0;              // where the first part starts along the axis
+    std::vector<PackPart> parts;   // declared, then filler copies, in placement order
+    EndDemands demands;            // ends the parts holding these symbols must take
+    std::vector<const Connection *> pairs;  // connections between two of the parts
+};
+
+namespace {
 
 bool Holds(const PackPart &p, int32_t symbol) {
     return p.shape->name == symbol ||
@@ -226,25 +239,18 @@ int PartHolding(const std::vector<PackPart> &parts, int32_t symbol) {
 }  // namespace
 
 void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
-    const int a = item.iarg, flat = FlatAxis(cur), c = 3 - a - flat;
-    const auto align = static_cast<PackAlign>(item.iarg2);
-    if (a == flat) {
-        Fail(item.loc, std::string("pack(") + kAxisNames[a] + "): the shape is flat along " +
-                           kAxisNames[a] + "; pack along one of its other axes");
+    PackLayout lay;
+    lay.a = item.iarg;
+    lay.flat = FlatAxis(cur);
+    lay.c = 3 - lay.a - lay.flat;
+    lay.align = static_cast<PackAlign>(item.iarg2);
+    if (lay.a == lay.flat) {
+        Fail(item.loc, std::string("pack(") + kAxisNames[lay.a] + "): the shape is flat along " +
+                           kAxisNames[lay.a] + "; pack along one of its other axes");
     }
     // The outermost pack on a horizontal shape lays out a house.
-    const bool opensHouse = !house_ && flat == 1;
-    if (opensHouse) {
-        house_ = std::make_unique<House>();
-        house_->node = ctx.node;
-        house_->plan.frame.origin = cur.scope.origin;
-        house_->plan.frame.axes = cur.scope.axes;
-        auto t = prog_.attrByName.find("wallThickness");
-        if (t != prog_.attrByName.end()) {
-            house_->plan.wallThickness = AsNumber(AttrValue(t->second, cur), item.loc,
-                                                  "attr wallThickness");
-        }
-    }
+    const bool opensHouse = !house_ && lay.flat == 1;
+    if (opensHouse) OpenHouse(item, cur, ctx);
     if (house_ && cur.connects) {
         for (const Connection &k : *cur.connects) {
             bool known = std::any_of(house_->connections.begin(), house_->connections.end(),
@@ -254,13 +260,43 @@ void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
             if (!known) house_->connections.push_back(k);
         }
     }
+    MeasurePackParts(item, cur, f, ctx, lay);
+    SizePack(cur, lay);
+    if (house_ && lay.flat == 1 && cur.room < 0) {  // a container of rooms, not one inside a room
+        glm::dvec3 d = cur.scope.origin - house_->plan.frame.origin;
+        geom::PlanContainer box;
+        box.key = ElementKey(prog_, nodes_, ctx.node);
+        box.min = glm::dvec2(glm::dot(d, house_->plan.frame.axes[0]),
+                             glm::dot(d, house_->plan.frame.axes[2]));
+        box.max = box.min + glm::dvec2(cur.scope.size.x, cur.scope.size.z);
+        house_->plan.containers.push_back(std::move(box));
+    }
+    LayOutAlong(item, lay, ctx);
+    LayOutAcross(item, lay);
+    std::vector<int> order = OrderPack(item, cur, opensHouse, lay);
+    PlacePackParts(cur, lay, order);
+    if (opensHouse) FinishHouse(item.loc);
+}
 
-    // Measure every part, in declaration order (which also fixes their keys).
-    std::vector<PackPart> parts;
-    std::vector<int> fillers;  // indices into parts
+void Run::OpenHouse(const CItem &item, Shape &cur, Ctx &ctx) {
+    house_ = std::make_unique<House>();
+    house_->node = ctx.node;
+    house_->plan.frame.origin = cur.scope.origin;
+    house_->plan.frame.axes = cur.scope.axes;
+    auto t = prog_.attrByName.find("wallThickness");
+    if (t != prog_.attrByName.end()) {
+        house_->plan.wallThickness =
+            AsNumber(AttrValue(t->second, cur), item.loc, "attr wallThickness");
+    }
+}
+
+// Every part measured, in declaration order (which also fixes their keys).
+void Run::MeasurePackParts(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx,
+                           PackLayout &lay) {
     for (const CPackPart &p : item.pack) {
         PackPart part;
         part.shape = &item.bodies[p.body].items[0];
+        part.filler = p.filler;
         part.node = NewNode(ctx.node, part.shape->name, ctx.NextOrdinal(part.shape->name));
         for (const CExpr &e : part.shape->args) part.args.push_back(Eval(e, cur, f));
         if (part.shape->kind == CItem::Kind::Rule) {
@@ -272,206 +308,201 @@ void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
                                         nodes_[part.node].hash, part.args);
             measuring_ = was;
         }
-        if (p.filler) fillers.push_back(static_cast<int>(parts.size()));
-        parts.push_back(std::move(part));
+        lay.parts.push_back(std::move(part));
     }
-    std::vector<bool> isFiller(parts.size(), false);
-    for (int i : fillers) isFiller[i] = true;
+}
 
-    // The container's size: given by the pack above, or that of its parts.
-    double need = 0, needCross = 0, fixedSum = 0;
-    int flexible = 0;
-    for (size_t i = 0; i < parts.size(); ++i) {
-        const glm::dvec3 &s = parts[i].measured.size;
-        needCross = std::max(needCross, s[c]);
-        if (isFiller[i]) continue;
-        need += s[a];
-        fixedSum += s[a];
-        if (parts[i].measured.elastic[a]) ++flexible;
+// The container's size: given by the pack above, or that of its parts (sum
+// along, the widest across); where some part asks for none (an elastic part
+// or a filler), it also takes the room its shape has (the lot).
+void Run::SizePack(Shape &cur, PackLayout &lay) {
+    double need = 0, needCross = 0;
+    bool elastic = false, elasticCross = true;
+    for (const PackPart &p : lay.parts) {
+        needCross = std::max(needCross, p.measured.size[lay.c]);
+        elasticCross = elasticCross && p.measured.elastic[lay.c];
+        elastic = elastic || p.filler || p.measured.elastic[lay.a];
+        if (!p.filler) need += p.measured.size[lay.a];
     }
-    // Unless a pack above gave it its size, a container takes the size its
-    // parts ask for; where some part asks for none (a flexible part or a
-    // filler), it also takes the room its shape has (the lot).
-    double L = cur.scope.size[a], C = cur.scope.size[c];
+    lay.length = cur.scope.size[lay.a];
+    lay.cross = cur.scope.size[lay.c];
     if (!cur.packed) {
-        bool elastic = flexible > 0 || !fillers.empty();
-        bool elasticCross = std::all_of(parts.begin(), parts.end(), [&](const PackPart &p) {
-            return p.measured.elastic[c];
-        });
-        L = elastic ? std::max(need, L) : need;
-        C = elasticCross ? std::max(needCross, C) : needCross;
-        cur.scope.size[a] = L;
-        cur.scope.size[c] = C;
+        lay.length = elastic ? std::max(need, lay.length) : need;
+        lay.cross = elasticCross ? std::max(needCross, lay.cross) : needCross;
+        cur.scope.size[lay.a] = lay.length;
+        cur.scope.size[lay.c] = lay.cross;
     }
+}
 
-    if (house_ && flat == 1 && cur.room < 0) {  // a container of rooms, not one inside a room
-        glm::dvec3 d = cur.scope.origin - house_->plan.frame.origin;
-        geom::PlanContainer box;
-        box.key = ElementKey(prog_, nodes_, ctx.node);
-        box.min = glm::dvec2(glm::dot(d, house_->plan.frame.axes[0]),
-                             glm::dot(d, house_->plan.frame.axes[2]));
-        box.max = box.min + glm::dvec2(cur.scope.size.x, cur.scope.size.z);
-        house_->plan.containers.push_back(std::move(box));
+// Space along the axis: elastic parts share it (on top of what they ask for),
+// else fillers fill it — as many copies as fit their size best, cycling
+// through the filler kinds, sharing the space equally, each copy where its
+// filler was declared — else the alignment decides.
+void Run::LayOutAlong(const CItem &item, PackLayout &lay, Ctx &ctx) {
+    const int a = lay.a;
+    double asked = 0;
+    int elastic = 0, fillers = 0;
+    for (const PackPart &p : lay.parts) {
+        if (p.filler) {
+            ++fillers;
+            continue;
+        }
+        asked += p.measured.size[a];
+        elastic += p.measured.elastic[a];
     }
-
-    // Space along the axis: elastic parts share it (on top of what they ask
-    // for), else fillers fill it, else the alignment decides.
-    double left = L - fixedSum, start = 0, scale = 1;
+    double left = lay.length - asked, scale = 1;
     if (left < -kEps) {
-        Violation(item.loc, std::string("pack: the parts ask for ") + Metres(fixedSum) +
-                                " along " + kAxisNames[a] + ", the container has " + Metres(L) +
+        Violation(item.loc, std::string("pack: the parts ask for ") + Metres(asked) + " along " +
+                                kAxisNames[a] + ", the container has " + Metres(lay.length) +
                                 ": they are shrunk to fit");
-        scale = fixedSum > 0 ? L / fixedSum : 1;
+        scale = asked > 0 ? lay.length / asked : 1;
         left = 0;
     }
-    for (size_t i = 0; i < parts.size(); ++i) {
-        parts[i].length = parts[i].measured.size[a] * scale;
-        if (parts[i].measured.elastic[a] && !isFiller[i]) parts[i].length += left / flexible;
+    for (PackPart &p : lay.parts) {
+        p.length = p.measured.size[a] * scale;
+        if (p.measured.elastic[a] && !p.filler) p.length += left / elastic;
+        if (p.filler) p.copies = 0;
     }
-    // Fillers: as many copies as fit their size best (cycling through the
-    // filler kinds), sharing the space equally; each copy where its filler
-    // was declared.
-    std::vector<int> copiesOf(parts.size(), 0);
-    if (flexible == 0 && !fillers.empty() && left > kEps) {
+    if (elastic == 0 && fillers > 0 && left > kEps) {
+        std::vector<PackPart *> kinds;
         double nominal = 0;
-        for (int i : fillers) nominal += parts[i].length;
-        nominal /= static_cast<double>(fillers.size());
+        for (PackPart &p : lay.parts) {
+            if (p.filler) kinds.push_back(&p), nominal += p.length;
+        }
+        nominal /= fillers;
         double copies = nominal > 0 ? std::max(1.0, std::round(left / nominal)) : 1.0;
         if (copies > 100000) Fail(item.loc, "pack: more than 100,000 fillers needed");
         double total = 0;
         for (int k = 0; k < static_cast<int>(copies); ++k) {
-            int kind = fillers[k % fillers.size()];
-            ++copiesOf[kind];
-            total += parts[kind].length > 0 ? parts[kind].length : 1;
+            PackPart &kind = *kinds[k % kinds.size()];
+            ++kind.copies;
+            total += kind.length > 0 ? kind.length : 1;
         }
-        for (int i : fillers) {
-            double w = parts[i].length > 0 ? parts[i].length : 1;
-            parts[i].length = w * left / total;
-        }
+        for (PackPart *kind : kinds) kind->length = (kind->length > 0 ? kind->length : 1) * left / total;
         left = 0;
     }
-    std::vector<int> placed;
-    const size_t declared = parts.size();
-    for (size_t i = 0; i < declared; ++i) {
-        if (!isFiller[i]) {
-            placed.push_back(static_cast<int>(i));
-            continue;
-        }
-        for (int k = 0; k < copiesOf[i]; ++k) {
-            int index = static_cast<int>(i);
-            if (k > 0) {  // the first copy is the declared part itself
-                PackPart copy = parts[i];
-                copy.node = NewNode(ctx.node, copy.shape->name, ctx.NextOrdinal(copy.shape->name));
-                index = static_cast<int>(parts.size());
-                parts.push_back(std::move(copy));
-            }
-            placed.push_back(index);
+    // The parts in placement order: each filler's copies where it was declared
+    // (the first copy is the declared part itself; the others are keyed after
+    // every declared part).
+    std::vector<PackPart> placed;
+    for (const PackPart &p : lay.parts) {
+        for (int k = 0; k < p.copies; ++k) {
+            placed.push_back(p);
+            if (k > 0) placed.back().node = NewNode(ctx.node, p.shape->name, ctx.NextOrdinal(p.shape->name));
         }
     }
-    if (flexible == 0 && left > kEps) {
-        if (align == PackAlign::Stretch && fixedSum > 0) {
-            for (int i : placed) parts[i].length *= L / fixedSum;
-        } else if (align == PackAlign::Center) {
-            start = left / 2;
-        } else if (align == PackAlign::End) {
-            start = left;
+    lay.parts = std::move(placed);
+    if (elastic == 0 && left > kEps) {
+        if (lay.align == PackAlign::Stretch && asked > 0) {
+            for (PackPart &p : lay.parts) p.length *= lay.length / asked;
+        } else if (lay.align == PackAlign::Center) {
+            lay.start = left / 2;
+        } else if (lay.align == PackAlign::End) {
+            lay.start = left;
         }
     }
-    // Across: the full width, or the part's own aligned in it.
-    for (int i : placed) {
-        PackPart &p = parts[i];
-        double s = p.measured.size[c];
+}
+
+// Across: the full width, or the part's own aligned in it.
+void Run::LayOutAcross(const CItem &item, PackLayout &lay) {
+    const double C = lay.cross;
+    for (PackPart &p : lay.parts) {
+        double s = p.measured.size[lay.c];
         if (s > C + kEps) {
             Violation(item.loc, "pack: a part asks for " + Metres(s) + " across, the container has " +
                                     Metres(C) + ": it is shrunk to fit");
         }
-        p.cross = (align == PackAlign::Stretch || p.measured.elastic[c]) ? C : std::min(s, C);
-        p.offset = align == PackAlign::Center ? (C - p.cross) / 2
-                   : align == PackAlign::End  ? C - p.cross
-                                              : 0;
+        p.cross = (lay.align == PackAlign::Stretch || p.measured.elastic[lay.c]) ? C
+                                                                                 : std::min(s, C);
+        p.offset = lay.align == PackAlign::Center ? (C - p.cross) / 2
+                   : lay.align == PackAlign::End  ? C - p.cross
+                                                  : 0;
     }
+}
 
-    // The order: connections between parts make them neighbours; demands from
-    // above put a part at one end.
-    std::vector<PackPart> inOrder;
-    for (int i : placed) inOrder.push_back(parts[i]);
-    EndDemands demands;
-    if (cur.demands) demands = *cur.demands;
+// The order: connections between parts make them neighbours; demands from
+// above (and the street, for a house) put a part at one end.
+std::vector<int> Run::OrderPack(const CItem &item, Shape &cur, bool opensHouse, PackLayout &lay) {
+    if (cur.demands) lay.demands = *cur.demands;
     if (opensHouse && cur.connects) {
         for (const Connection &k : *cur.connects) {
-            if (k.b < 0) demands.push_back({k.a, 2, true});  // the street: in front, z = max
+            if (k.b < 0) lay.demands.push_back({k.a, 2, true});  // the street: in front, z = max
         }
     }
     PackOrderRequest req;
-    req.parts = static_cast<int>(inOrder.size());
+    req.parts = static_cast<int>(lay.parts.size());
     req.shuffle = item.iarg3 == 0;
-    std::vector<const Connection *> pairs;
     if (cur.connects) {
         for (const Connection &k : *cur.connects) {
             if (k.b < 0) continue;
-            int i = PartHolding(inOrder, k.a), j = PartHolding(inOrder, k.b);
+            int i = PartHolding(lay.parts, k.a), j = PartHolding(lay.parts, k.b);
             if (i < 0 || j < 0 || i == j) continue;
             req.adjacent.emplace_back(i, j);
-            pairs.push_back(&k);
+            lay.pairs.push_back(&k);
         }
     }
-    for (const EndDemand &d : demands) {
-        if (d.axis != a) continue;
-        int i = PartHolding(inOrder, d.symbol);
+    for (const EndDemand &d : lay.demands) {
+        if (d.axis != lay.a) continue;
+        int i = PartHolding(lay.parts, d.symbol);
         if (i < 0) continue;
         int &end = d.high ? req.last : req.first;
-        if (end < 0) end = i;
-        else if (end != i) {
+        if (end < 0) {
+            end = i;
+        } else if (end != i) {
             Violation(item.loc, "pack: '" + prog_.symbols[d.symbol].name + "' cannot be at the " +
                                     (d.high ? "end" : "start") + " too");
         }
     }
     PackOrder order = OrderParts(req, cur.rng);
     for (int k : order.droppedPairs) {
-        Violation(pairs[k]->loc, "connect(" + prog_.symbols[pairs[k]->a].name + ", " +
-                                     prog_.symbols[pairs[k]->b].name + "): no order of the parts "
-                                     "of the pack at " + item.loc.ToString() +
-                                     " puts them side by side with its other connections");
+        const Connection &pc = *lay.pairs[k];
+        Violation(pc.loc, "connect(" + prog_.symbols[pc.a].name + ", " + prog_.symbols[pc.b].name +
+                              "): no order of the parts of the pack at " + item.loc.ToString() +
+                              " puts them side by side with its other connections");
     }
     if (order.firstDropped || order.lastDropped) {
         Violation(item.loc, "pack: a connection beyond the container cannot be met at its " +
                                 std::string(order.firstDropped ? "start" : "end"));
     }
+    return order.order;
+}
 
-    // Place and derive, in order.
-    double pos = start;
-    const int32_t total = static_cast<int32_t>(order.order.size());
+// Each part gets its slot as its scope and what it must put at its ends —
+// the demands from above it holds, its connections to the neighbours on
+// either side — and is derived, in order.
+void Run::PlacePackParts(const Shape &cur, const PackLayout &lay, const std::vector<int> &order) {
+    const int a = lay.a;
+    double pos = lay.start;
+    const int32_t total = static_cast<int32_t>(order.size());
     for (int32_t k = 0; k < total; ++k) {
-        const PackPart &p = inOrder[order.order[k]];
+        const PackPart &p = lay.parts[order[k]];
         CountShape(p.shape->loc);
         Shape part = cur;
         part.parentScope = cur.scope;
         part.packed = true;
         part.scope.origin = cur.scope.origin + cur.scope.axes[a] * pos +
-                            cur.scope.axes[c] * p.offset;
+                            cur.scope.axes[lay.c] * p.offset;
         part.scope.size[a] = p.length;
-        part.scope.size[c] = p.cross;
+        part.scope.size[lay.c] = p.cross;
         part.geometry = cur.geometry.kind == Geometry::Kind::Box ? Geometry::MakeBox()
-                                                                 : Geometry::MakeRect(flat);
+                                                                 : Geometry::MakeRect(lay.flat);
         part.splitIndex = k;
         part.splitTotal = total;
         part.rng = base::RandomStream(base::Hash(shapeSeed_, nodes_[p.node].hash));
-        // What the part must put at its ends: demands from above that it
-        // holds, and its connections to the neighbours on either side.
-        auto childDemands = std::make_shared<EndDemands>();
-        for (const EndDemand &d : demands) {
-            if (Holds(p, d.symbol)) childDemands->push_back(d);
+        auto demands = std::make_shared<EndDemands>();
+        for (const EndDemand &d : lay.demands) {
+            if (Holds(p, d.symbol)) demands->push_back(d);
         }
         for (int side = 0; side < 2; ++side) {
             int32_t n = side == 0 ? k - 1 : k + 1;
             if (n < 0 || n >= total) continue;
-            const PackPart &q = inOrder[order.order[n]];
-            for (const Connection *pc : pairs) {
-                if (Holds(p, pc->a) && Holds(q, pc->b)) childDemands->push_back({pc->a, a, side == 1});
-                if (Holds(p, pc->b) && Holds(q, pc->a)) childDemands->push_back({pc->b, a, side == 1});
+            const PackPart &q = lay.parts[order[n]];
+            for (const Connection *pc : lay.pairs) {
+                if (Holds(p, pc->a) && Holds(q, pc->b)) demands->push_back({pc->a, a, side == 1});
+                if (Holds(p, pc->b) && Holds(q, pc->a)) demands->push_back({pc->b, a, side == 1});
             }
         }
-        part.demands = std::move(childDemands);
+        part.demands = std::move(demands);
         pos += p.length;
         if (p.shape->kind == CItem::Kind::Leaf) {
             EmitLeaf(part, p.node, p.shape->loc);
@@ -479,7 +510,6 @@ void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
             ApplyRule(prog_.rules[p.shape->rule], part, p.node, p.args);
         }
     }
-    if (opensHouse) FinishHouse(item.loc);
 }
 
 // ---------------------------------------------------------------------------

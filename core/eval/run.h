@@ -105,6 +105,8 @@ struct MeasureCtx {
     OrdinalCounters counters;
 };
 
+struct PackLayout;  // one pack being laid out (ops_house.cpp)
+
 // The house being laid out: opened by the outermost pack on a horizontal
 // shape, finished (walls, openings, plan) when that pack is done.
 struct House {
@@ -186,6 +188,14 @@ class Run {
 
     // The house layout (ops_house.cpp)
     void OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
+    void OpenHouse(const CItem &item, Shape &cur, Ctx &ctx);
+    void MeasurePackParts(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx,
+                          PackLayout &lay);
+    void SizePack(Shape &cur, PackLayout &lay);
+    void LayOutAlong(const CItem &item, PackLayout &lay, Ctx &ctx);
+    void LayOutAcross(const CItem &item, PackLayout &lay);
+    std::vector<int> OrderPack(const CItem &item, Shape &cur, bool opensHouse, PackLayout &lay);
+    void PlacePackParts(const Shape &cur, const PackLayout &lay, const std::vector<int> &order);
     void OpRoom(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
     void OpConnect(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx);
     void OpWindow(const CItem &item, Shape &cur, const Frame &f);
