@@ -22,6 +22,7 @@ packages=(
     libgtest-dev libgmock-dev # tests
     libbenchmark-dev      # benchmarks
     fonts-dejavu-core     # captions on contact sheets
+    python3               # asset generator and checks, SVG well-formedness test
 )
 # Node.js runs the glTF validator and the X3D browser tests; a machine may have
 # it from elsewhere (with npm bundled), so Debian's packages are only asked for
