@@ -740,7 +740,9 @@ void Run::FinishHouse(const FileLoc &loc) {
         s.color = house->roomColors[owner];
         if (opt_.buildMeshes) {
             s.scope.origin = plan.frame.World(seg.a.x, seg.a.y);
-            s.geometry = geom::FacesInFrame(axes, geom::WallFaces(plan, static_cast<int>(w)), s.scope);
+            // Wall pieces are convex: triangulated as fans at once.
+            s.geometry = geom::FacesInFrame(axes, geom::WallFaces(plan, static_cast<int>(w)),
+                                            s.scope, true);
         }
         emit(owner, prog_.wallSymbol, s);
         // Openings get their frames: a leaf for street doors, a window asset.

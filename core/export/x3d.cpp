@@ -173,6 +173,7 @@ class XmlWriter {
         out_ += ">\n";
     }
     std::string Take() { return std::move(out_); }
+    void Reserve(size_t bytes) { out_.reserve(bytes); }
 
   private:
     void Indent() { out_.append(2 * static_cast<size_t>(depth_), ' '); }
@@ -298,6 +299,10 @@ class X3dWriter {
 
     std::string Write() {
         const size_t shapeCount = model_.initialShapes.size();
+        // About 30 bytes a vertex (coordinates and normals as shortest text)
+        // and 400 a leaf (Transform, Shape, metadata): one allocation, no
+        // regrowth copies for a house's ~400 KB.
+        xml_.Reserve(model_.mesh.positions.size() * 30 + model_.leaves.size() * 400 + 4096);
         geometry_.reserve(model_.leaves.size());
         for (const geom::Leaf &leaf : model_.leaves)
             geometry_.push_back(GetLeafGeometry(model_.mesh, leaf));

@@ -358,15 +358,26 @@ bool Passable(const FloorPlan &plan, int index, double minWidth, double minHeigh
 // Segments run towards +u or +v, so one continuing another straight on
 // starts where it ends, in the same direction.
 void ExtendEnds(std::vector<WallSegment> &walls) {
-    auto dir = [](const WallSegment &w) { return glm::normalize(w.b - w.a); };
-    for (WallSegment &w : walls) {
-        bool continuedA = false, continuedB = false;
-        glm::dvec2 d = dir(w);
-        for (const WallSegment &o : walls) {
-            if (&o == &w || glm::dot(dir(o), d) < 1 - kEps) continue;
-            continuedA = continuedA || o.b == w.a;
-            continuedB = continuedB || o.a == w.b;
+    // Segments run along +u or +v: a continuation has the same direction and
+    // starts where the other ends, so ends are matched through a sorted list.
+    auto along = [](const WallSegment &w) { return w.b.y == w.a.y ? 0 : 1; };
+    struct End {
+        int dir;
+        glm::dvec2 p;
+        bool operator<(const End &o) const {
+            return std::tie(dir, p.x, p.y) < std::tie(o.dir, o.p.x, o.p.y);
         }
+    };
+    std::vector<End> starts;
+    starts.reserve(walls.size());
+    for (const WallSegment &w : walls) starts.push_back({along(w), w.a});
+    std::vector<End> ends = starts;
+    for (size_t i = 0; i < walls.size(); ++i) ends[i].p = walls[i].b;
+    std::sort(starts.begin(), starts.end());
+    std::sort(ends.begin(), ends.end());
+    for (WallSegment &w : walls) {
+        bool continuedA = std::binary_search(ends.begin(), ends.end(), End{along(w), w.a});
+        bool continuedB = std::binary_search(starts.begin(), starts.end(), End{along(w), w.b});
         w.extendA = continuedA ? 0 : w.thickness / 2;
         w.extendB = continuedB ? 0 : w.thickness / 2;
     }

@@ -166,7 +166,7 @@ std::vector<std::vector<dvec3>> WorldFaces(const Scope &scope, const Geometry &g
 }
 
 Geometry FacesInFrame(const glm::dmat3 &axes, const std::vector<std::vector<dvec3>> &world,
-                      Scope &scope) {
+                      Scope &scope, bool convex) {
     Scope fitted = FitScope(axes, world);
     bool any = false;
     for (const auto &f : world) any = any || !f.empty();
@@ -178,6 +178,14 @@ Geometry FacesInFrame(const glm::dmat3 &axes, const std::vector<std::vector<dvec
     scope = fitted;
     FaceSet set;
     for (const auto &f : world) set.faces.push_back(ToNormalised(scope, f));
+    if (convex) {
+        set.triangles.resize(set.faces.size());
+        for (size_t i = 0; i < set.faces.size(); ++i) {
+            for (uint32_t k = 1; k + 1 < set.faces[i].size(); ++k) {
+                set.triangles[i].push_back({0, k, k + 1});
+            }
+        }
+    }
     return Geometry::MakeFaces(std::move(set));
 }
 

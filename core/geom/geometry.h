@@ -110,8 +110,10 @@ size_t AppendMesh(const Scope &scope, const Geometry &g, Mesh &mesh);
 // `axes`: the scope fitted tightly around them (sizes below 1e-12 snap to 0)
 // and the faces in its normalised coordinates. Empty input keeps `scope`'s
 // origin and gives Empty geometry.
+// With `convex` (every face known convex, as wall pieces are), the faces are
+// triangulated as fans at once, so meshing them takes the fast path.
 Geometry FacesInFrame(const glm::dmat3 &axes, const std::vector<std::vector<glm::dvec3>> &world,
-                      Scope &scope);
+                      Scope &scope, bool convex = false);
 
 // A frame for a planar polygon given in world coordinates: x along its first
 // non-degenerate edge, z along its normal, origin and size the bounding box in
