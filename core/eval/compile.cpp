@@ -481,9 +481,16 @@ CExpr Compiler::CompileCall(const Expr &e, int32_t u, const Scope &scope) {
 void Compiler::CompileSuccessor(const lang::Successor &s, int32_t u, const Scope &scope,
                                 CSuccessor &out) {
     out.items.reserve(s.items.size());
+    bool packed = false;
     for (const SuccessorItem &item : s.items) {
         CItem c;
         CompileItem(item, u, scope, c);
+        // Connections steer the packs that come after them in the successor.
+        if (c.kind == CItem::Kind::Op && c.op == OpId::Connect && packed) {
+            sink_.Warning(c.loc, "connect() after pack() in the same successor steers nothing: "
+                                 "write it before the pack");
+        }
+        packed = packed || (c.kind == CItem::Kind::Op && c.op == OpId::Pack);
         out.items.push_back(std::move(c));
     }
 }
@@ -740,7 +747,8 @@ void Compiler::CompileOp(const SuccessorItem &item, const OpSignature &sig, int3
             }
         }
         CompilePackParts(*item.block, u, scope, out, true);
-        for (const char *key : {"house.rooms", "house.unmetConnections", "house.unreachableRooms"}) {
+        for (const char *key :
+             {"house.rooms", "house.unmetConnections", "house.unreachableRooms"}) {
             if (std::find(program_.reportKeys.begin(), program_.reportKeys.end(), key) ==
                 program_.reportKeys.end()) {
                 program_.reportKeys.push_back(key);

@@ -2,11 +2,9 @@
 // sized by their parts), size and room (what a part asks of its container),
 // connect, window, alongEdges, and the walls raised from the finished plan.
 //
-// A pack runs in two passes. The measure pass walks each part's rules without
-// building anything — with the very streams the real derivation will use, so
-// every random choice it sees is the one that will be made — until the part
-// states its size (size(), room(), or a pack of its own, measured the same way
-// recursively). Then the parts are ordered and placed top-down and derived.
+// A pack runs in two passes: the measure pass (ops_measure.cpp) finds the size
+// each part asks for; then the parts are sized, ordered and placed top-down
+// and derived.
 #include <algorithm>
 #include <cmath>
 
@@ -20,16 +18,6 @@ namespace {
 
 constexpr double kEps = 1e-9;
 constexpr const char *kAxisNames[] = {"x", "y", "z"};
-
-// The axis a pack's shape is flat along: a face's normal axis, or y (up) for
-// a volume.
-int FlatAxis(const Shape &s) {
-    if (s.geometry.kind == Geometry::Kind::Rect) return s.geometry.flatAxis;
-    for (int a : {1, 0, 2}) {
-        if (s.scope.size[a] == 0) return a;
-    }
-    return 1;
-}
 
 std::string Metres(double v) {
     char buf[32];
@@ -59,142 +47,6 @@ void Run::Violation(const FileLoc &loc, std::string message) {
     } else {
         res_.violations.push_back({base::Severity::Warning, loc, std::move(message)});
     }
-}
-
-// ---------------------------------------------------------------------------
-// The measure pass
-
-Measured Run::MeasureRule(const CRule &rule, Shape shape, uint64_t hash, std::vector<Value> args) {
-    if (++depth_ > opt_.maxDepth) {
-        Fail(rule.loc, "derivation deeper than " + std::to_string(opt_.maxDepth) +
-                           " rules (runaway recursion in '" + rule.name + "'?)");
-    }
-    shape.rng = base::RandomStream(base::Hash(shapeSeed_, hash));
-    MeasureCtx ctx{hash, {}};
-    Measured m;
-    MeasureItems(rule.body, shape, Frame{args.data()}, ctx, m);
-    --depth_;
-    return m;
-}
-
-// Walks a successor as the derivation would, up to the item that states the
-// shape's size; returns true once it has (or once nothing more can: a leaf,
-// NIL, an operation that makes parts of its own).
-bool Run::MeasureItems(const CSuccessor &succ, Shape &cur, const Frame &f, MeasureCtx &ctx,
-                       Measured &out) {
-    auto num = [&](const CItem &item, size_t i, const char *what) {
-        double v = Num(item.args[i], cur, f, what);
-        if (!(v >= 0) || !std::isfinite(v)) {
-            Fail(item.args[i].loc, std::string(what) + ": a size is a finite number >= 0");
-        }
-        return v;
-    };
-    for (const CItem &item : succ.items) {
-        switch (item.kind) {
-        case CItem::Kind::Leaf:
-        case CItem::Kind::Nil: return true;
-        case CItem::Kind::Push: continue;  // runs on a copy: never the shape's own size
-        case CItem::Kind::Rule: {
-            // Delegation (A --> B(…)): B's size is A's.
-            uint64_t hash = base::Hash(ctx.hash, prog_.symbols[item.name].hash,
-                                       static_cast<uint64_t>(NextOrdinal(ctx.counters, item.name)));
-            std::vector<Value> args;
-            for (const CExpr &a : item.args) args.push_back(Eval(a, cur, f));
-            Shape child = cur;
-            child.parentScope = cur.scope;
-            Measured m = MeasureRule(prog_.rules[item.rule], child, hash, std::move(args));
-            out.size = m.size;
-            out.elastic = m.elastic;
-            out.symbols.push_back(item.name);
-            out.symbols.insert(out.symbols.end(), m.symbols.begin(), m.symbols.end());
-            return true;
-        }
-        case CItem::Kind::Stochastic: {
-            int32_t b = Choose(item.thresholds, item.site, cur);
-            if (MeasureItems(item.bodies[b], cur, f, ctx, out)) return true;
-            continue;
-        }
-        case CItem::Kind::Case: {
-            if (MeasureItems(item.bodies[ChooseCase(item, cur, f)], cur, f, ctx, out)) return true;
-            continue;
-        }
-        case CItem::Kind::Op: break;
-        }
-        switch (item.op) {
-        case OpId::Pack: {
-            Measured m = MeasurePack(item, cur, f, ctx);
-            out.size = m.size;
-            out.elastic = m.elastic;
-            out.symbols.insert(out.symbols.end(), m.symbols.begin(), m.symbols.end());
-            return true;
-        }
-        case OpId::Room:
-            out.size = glm::dvec3(num(item, 0, "room()"), 0, num(item, 1, "room()"));
-            out.elastic = glm::equal(out.size, glm::dvec3(0.0));
-            return true;
-        case OpId::Size:
-            out.size = glm::dvec3(num(item, 0, "size()"), num(item, 1, "size()"),
-                                  num(item, 2, "size()"));
-            out.elastic = glm::equal(out.size, glm::dvec3(0.0));
-            return true;
-        case OpId::Set:
-        case OpId::T:
-        case OpId::S:
-        case OpId::R:
-        case OpId::Center:
-        case OpId::AlignScopeToAxes:
-        case OpId::Color:
-        case OpId::PrimitiveCube:
-        case OpId::PrimitiveQuad:
-        case OpId::PrimitiveCylinder: {
-            Ctx none;
-            bool spawned = false;
-            Op(item, cur, f, none, spawned);
-            continue;
-        }
-        case OpId::Report:
-        case OpId::Print:
-        case OpId::Connect:
-        case OpId::Window:
-            // Evaluated for their draws only, so the stream stays in step.
-            for (const CExpr &a : item.args) Eval(a, cur, f);
-            continue;
-        case OpId::Insert:
-        case OpId::Ignored: continue;
-        default: return true;  // split, comp, extrude, roofs, alongEdges
-        }
-    }
-    return false;
-}
-
-Measured Run::MeasurePack(const CItem &item, Shape &cur, const Frame &f, MeasureCtx &ctx) {
-    const int a = item.iarg, flat = FlatAxis(cur), c = 3 - a - flat;
-    // Elastic along the axis when any part is (it takes the extra room);
-    // across only when every part is (stretching it stretches them all).
-    Measured out;
-    out.elastic = glm::bvec3(true);
-    if (a != flat) out.elastic[a] = false;
-    for (const CPackPart &p : item.pack) {
-        const CItem &it = item.bodies[p.body].items[0];
-        uint64_t hash = base::Hash(ctx.hash, prog_.symbols[it.name].hash,
-                                   static_cast<uint64_t>(NextOrdinal(ctx.counters, it.name)));
-        out.symbols.push_back(it.name);
-        std::vector<Value> args;
-        for (const CExpr &e : it.args) args.push_back(Eval(e, cur, f));
-        Measured m;
-        if (it.kind == CItem::Kind::Rule) {
-            Shape child = cur;
-            child.parentScope = cur.scope;
-            m = MeasureRule(prog_.rules[it.rule], child, hash, std::move(args));
-        }
-        out.symbols.insert(out.symbols.end(), m.symbols.begin(), m.symbols.end());
-        if (a == flat) continue;  // OpPack fails on it
-        if (!p.filler) out.size[a] += m.size[a];
-        out.elastic[a] = out.elastic[a] || p.filler || m.elastic[a];
-        out.size[c] = std::max(out.size[c], m.size[c]);
-        out.elastic[c] = out.elastic[c] && m.elastic[c];
-    }
-    return out;
 }
 
 // ---------------------------------------------------------------------------
@@ -261,7 +113,16 @@ void Run::OpPack(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
         }
     }
     MeasurePackParts(item, cur, f, ctx, lay);
+    const glm::dvec3 given = cur.scope.size;
     SizePack(cur, lay);
+    bool rooms = std::any_of(lay.parts.begin(), lay.parts.end(),
+                             [](const PackPart &p) { return p.measured.rooms; });
+    if (opensHouse && rooms) {
+        // A house smaller than its lot stands at the lot's front (the street),
+        // centred across it.
+        glm::dvec3 spare = glm::max(given - cur.scope.size, glm::dvec3(0.0));
+        cur.scope.origin += cur.scope.axes[2] * spare.z + cur.scope.axes[0] * (spare.x / 2);
+    }
     if (house_ && lay.flat == 1 && cur.room < 0) {  // a container of rooms, not one inside a room
         glm::dvec3 d = cur.scope.origin - house_->plan.frame.origin;
         geom::PlanContainer box;
@@ -285,8 +146,12 @@ void Run::OpenHouse(const CItem &item, Shape &cur, Ctx &ctx) {
     house_->plan.frame.axes = cur.scope.axes;
     auto t = prog_.attrByName.find("wallThickness");
     if (t != prog_.attrByName.end()) {
-        house_->plan.wallThickness =
-            AsNumber(AttrValue(t->second, cur), item.loc, "attr wallThickness");
+        double v = AsNumber(AttrValue(t->second, cur), item.loc, "attr wallThickness");
+        if (!(v >= 0 && v <= 5)) {
+            Fail(prog_.attrs[t->second].loc, "wallThickness: walls are 0 to 5 m thick, found " +
+                                                 ToString(Value(v)));
+        }
+        house_->plan.wallThickness = v;
     }
 }
 
@@ -370,7 +235,9 @@ void Run::LayOutAlong(const CItem &item, PackLayout &lay, Ctx &ctx) {
             if (p.filler) kinds.push_back(&p), nominal += p.length;
         }
         nominal /= fillers;
-        double copies = nominal > 0 ? std::max(1.0, std::round(left / nominal)) : 1.0;
+        // Less than half a filler's room left makes none (the alignment takes
+        // it), rather than a sliver of a room.
+        double copies = nominal > 0 ? std::round(left / nominal) : 1.0;
         if (copies > 100000) Fail(item.loc, "pack: more than 100,000 fillers needed");
         double total = 0;
         for (int k = 0; k < static_cast<int>(copies); ++k) {
@@ -378,8 +245,12 @@ void Run::LayOutAlong(const CItem &item, PackLayout &lay, Ctx &ctx) {
             ++kind.copies;
             total += kind.length > 0 ? kind.length : 1;
         }
-        for (PackPart *kind : kinds) kind->length = (kind->length > 0 ? kind->length : 1) * left / total;
-        left = 0;
+        if (copies >= 1) {
+            for (PackPart *kind : kinds) {
+                kind->length = (kind->length > 0 ? kind->length : 1) * left / total;
+            }
+            left = 0;
+        }
     }
     // The parts in placement order: each filler's copies where it was declared
     // (the first copy is the declared part itself; the others are keyed after
@@ -388,7 +259,9 @@ void Run::LayOutAlong(const CItem &item, PackLayout &lay, Ctx &ctx) {
     for (const PackPart &p : lay.parts) {
         for (int k = 0; k < p.copies; ++k) {
             placed.push_back(p);
-            if (k > 0) placed.back().node = NewNode(ctx.node, p.shape->name, ctx.NextOrdinal(p.shape->name));
+            if (k == 0) continue;
+            int32_t ordinal = ctx.NextOrdinal(p.shape->name);
+            placed.back().node = NewNode(ctx.node, p.shape->name, ordinal);
         }
     }
     lay.parts = std::move(placed);
@@ -409,8 +282,9 @@ void Run::LayOutAcross(const CItem &item, PackLayout &lay) {
     for (PackPart &p : lay.parts) {
         double s = p.measured.size[lay.c];
         if (s > C + kEps) {
-            Violation(item.loc, "pack: a part asks for " + Metres(s) + " across, the container has " +
-                                    Metres(C) + ": it is shrunk to fit");
+            Violation(item.loc, "pack: a part asks for " + Metres(s) +
+                                    " across, the container has " + Metres(C) +
+                                    ": it is shrunk to fit");
         }
         p.cross = (lay.align == PackAlign::Stretch || p.measured.elastic[lay.c]) ? C
                                                                                  : std::min(s, C);
@@ -519,7 +393,9 @@ void Run::OpRoom(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) {
     double h = Num(item.args[2], cur, f, "room() height");
     for (int i = 0; i < 2; ++i) {
         double v = Num(item.args[i], cur, f, "room() size");
-        if (!(v >= 0) || !std::isfinite(v)) Fail(item.args[i].loc, "room(): a size is a finite number >= 0");
+        if (!(v >= 0) || !std::isfinite(v)) {
+            Fail(item.args[i].loc, "room(): a size is a finite number >= 0");
+        }
     }
     if (!(h > 0) || !std::isfinite(h)) Fail(item.args[2].loc, "room(): the height must be > 0");
     if (!house_) {
@@ -597,10 +473,14 @@ void Run::OpAlongEdges(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) 
     if (w < -kEps || h < -kEps) return;  // the inset leaves no edge
     // From the scope's origin along x, then along z, back along x and z:
     // clockwise seen from above (y up); corners once.
+    // An inset that leaves a line walks it once (from the origin), a point
+    // is one copy.
     const glm::dvec2 corners[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    const int edges = w <= kEps && h <= kEps ? 0 : w <= kEps || h <= kEps ? 1 : 4;
     std::vector<glm::dvec2> points;
-    for (int e = 0; e < 4; ++e) {
-        glm::dvec2 from = corners[e], to = corners[(e + 1) % 4];
+    if (edges == 0) points.push_back({0, 0});
+    for (int e = 0; e < edges; ++e) {
+        glm::dvec2 from = corners[e], to = edges == 1 ? glm::dvec2(w, h) : corners[(e + 1) % 4];
         double len = glm::length(to - from);
         if (len / spacing > 1e6) Fail(item.loc, "alongEdges(): more than a million copies an edge");
         int n = std::max(1, static_cast<int>(std::lround(len / spacing)));
@@ -608,8 +488,11 @@ void Run::OpAlongEdges(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) 
             glm::dvec2 p = from + (to - from) * (static_cast<double>(k) / n);
             if (points.empty() || glm::length(p - points.back()) > kEps) points.push_back(p);
         }
+        if (edges == 1) points.push_back(to);
     }
-    while (points.size() > 1 && glm::length(points.back() - points.front()) <= kEps) points.pop_back();
+    while (points.size() > 1 && glm::length(points.back() - points.front()) <= kEps) {
+        points.pop_back();
+    }
 
     const CItem &shape = item.bodies[item.pack[0].body].items[0];
     std::vector<Value> args;
@@ -641,18 +524,27 @@ void Run::OpAlongEdges(const CItem &item, Shape &cur, const Frame &f, Ctx &ctx) 
 
 void Run::FinishHouse(const FileLoc &loc) {
     std::unique_ptr<House> house = std::move(house_);
-    geom::FloorPlan &plan = house->plan;
-    const size_t nRooms = plan.rooms.size();
     for (base::Diagnostic &d : house->violations) res_.violations.push_back(std::move(d));
-    if (nRooms == 0) return;  // a layout of shapes, not of rooms: no house
+    if (house->plan.rooms.empty()) return;  // a layout of shapes, not of rooms: no house
+    ResolveConnections(*house);
+    geom::BuildWalls(house->plan);
+    RecordHouseOutcome(*house, loc);
+    EmitHouseLeaves(*house, loc);
+    res_.plans.push_back(std::move(house->plan));
+}
 
-    // The rooms a connection's name stands for: those below the declaring
-    // rule with that name on their path (the room itself or a container).
+// Each connection becomes an opening between two rooms: among those its names
+// stand for (below the declaring rule with that name on their path — the room
+// itself or a container — else anywhere in the house), the pair sharing the
+// longest wall; for the street, the room nearest the front.
+void Run::ResolveConnections(House &house) {
+    geom::FloorPlan &plan = house.plan;
+    const size_t nRooms = plan.rooms.size();
     auto below = [&](int32_t symbol, int32_t under) {
         std::vector<int> found;
         for (size_t r = 0; r < nRooms; ++r) {
             bool has = false;
-            for (int32_t n = house->roomNodes[r]; n >= 0; n = nodes_[n].parent) {
+            for (int32_t n = house.roomNodes[r]; n >= 0; n = nodes_[n].parent) {
                 has = has || nodes_[n].symbol == symbol;
                 if (n == under) {
                     if (has) found.push_back(static_cast<int>(r));
@@ -664,9 +556,9 @@ void Run::FinishHouse(const FileLoc &loc) {
     };
     auto named = [&](int32_t symbol, int32_t under) {
         std::vector<int> found = below(symbol, under);
-        return found.empty() ? below(symbol, house->node) : found;
+        return found.empty() ? below(symbol, house.node) : found;
     };
-    for (const Connection &k : house->connections) {
+    for (const Connection &k : house.connections) {
         std::string declared = "connect(" + prog_.symbols[k.a].name + ", " +
                                (k.b < 0 ? std::string("street") : prog_.symbols[k.b].name) + ")";
         std::vector<int> as = named(k.a, k.node);
@@ -690,42 +582,66 @@ void Run::FinishHouse(const FileLoc &loc) {
         for (int ra : as) {
             for (int rb : bs) {
                 if (ra == rb) continue;
-                double len = rb < 0 ? plan.rooms[ra].max.y : Contact(plan.rooms[ra], plan.rooms[rb]);
+                const geom::PlanRoom &room = plan.rooms[ra];
+                double len = rb < 0 ? room.max.y : Contact(room, plan.rooms[rb]);
                 if (len > best + kEps) best = len, pc.a = ra, pc.b = rb;
             }
         }
         plan.connections.push_back(std::move(pc));
     }
-    geom::BuildWalls(plan);
+}
 
+// What the house could not honour, as violations, and its counts, as reports.
+void Run::RecordHouseOutcome(const House &house, const FileLoc &loc) {
+    const geom::FloorPlan &plan = house.plan;
     int unmet = 0;
-    for (size_t i = 0; i < plan.connections.size(); ++i) {
-        if (plan.connections[i].met) continue;
+    for (const geom::PlanConnection &c : plan.connections) {
+        if (c.met) continue;
         ++unmet;
         res_.violations.push_back({base::Severity::Warning, loc,
-                                   plan.connections[i].declared + ": the rooms share no wall "
-                                   "long enough for the opening"});
+                                   c.declared + ": the rooms share no wall long enough for "
+                                                "the opening"});
     }
-    std::vector<int> unreachable = geom::UnreachableRooms(plan);
     static constexpr const char *kSides[] = {"front", "right", "back", "left"};
     for (size_t w = 0; w < plan.windows.size(); ++w) {
         const geom::PlanWindow &win = plan.windows[w];
         if (win.placed) continue;
-        res_.violations.push_back({base::Severity::Warning, house->windowLocs[w],
+        res_.violations.push_back({base::Severity::Warning, house.windowLocs[w],
                                    std::string("window(") + kSides[win.side & 3] + "): room '" +
                                        plan.rooms[win.room].label +
-                                       "' has no outside wall there long and high enough"});
+                                       "' has no free outside wall there long and high enough"});
     }
-    res_.reports.push_back({"house.rooms", static_cast<double>(nRooms), initialIndex_});
+    size_t unreachable = geom::UnreachableRooms(plan).size();
+    res_.reports.push_back({"house.rooms", static_cast<double>(plan.rooms.size()), initialIndex_});
     res_.reports.push_back({"house.unmetConnections", static_cast<double>(unmet), initialIndex_});
     res_.reports.push_back(
-        {"house.unreachableRooms", static_cast<double>(unreachable.size()), initialIndex_});
+        {"house.unreachableRooms", static_cast<double>(unreachable), initialIndex_});
+}
 
-    // Walls, street doors and windows become leaves of their rooms.
+// Walls, street doors and windows become leaves of their rooms, numbered
+// after any children of those names the rooms' rules made.
+void Run::EmitHouseLeaves(const House &house, const FileLoc &loc) {
+    const geom::FloorPlan &plan = house.plan;
+    const size_t nRooms = plan.rooms.size();
     std::vector<OrdinalCounters> counters(nRooms);
+    for (const KeyNode &n : nodes_) {
+        if (n.symbol != prog_.wallSymbol && n.symbol != prog_.doorSymbol &&
+            n.symbol != prog_.windowSymbol) {
+            continue;
+        }
+        for (size_t r = 0; r < nRooms; ++r) {
+            if (house.roomNodes[r] != n.parent) continue;
+            int32_t next = n.ordinal + 1;
+            bool found = false;
+            for (auto &[sym, count] : counters[r]) {
+                if (sym == n.symbol) count = std::max(count, next), found = true;
+            }
+            if (!found) counters[r].emplace_back(n.symbol, next);
+        }
+    }
     auto emit = [&](int room, int32_t symbol, Shape &s) {
         CountShape(loc);
-        int32_t parent = house->roomNodes[room];
+        int32_t parent = house.roomNodes[room];
         int32_t node = NewNode(parent, symbol, NextOrdinal(counters[room], symbol));
         EmitLeaf(s, node, loc);
     };
@@ -737,7 +653,7 @@ void Run::FinishHouse(const FileLoc &loc) {
         int owner = seg.left >= 0 ? seg.left : seg.right;
         if (owner < 0) continue;
         Shape s;
-        s.color = house->roomColors[owner];
+        s.color = house.roomColors[owner];
         if (opt_.buildMeshes) {
             s.scope.origin = plan.frame.World(seg.a.x, seg.a.y);
             // Wall pieces are convex: triangulated as fans at once.
@@ -752,27 +668,26 @@ void Run::FinishHouse(const FileLoc &loc) {
         for (const geom::WallOpening &o : seg.openings) {
             bool window = o.window >= 0;
             if (!window && !o.exterior) continue;
-            Shape s2;
+            Shape leaf;
             double depth = window ? seg.thickness : 0.06;
             glm::dvec2 at = seg.a + dir * o.from;
-            s2.scope.axes = glm::dmat3(x, y, z);
-            s2.scope.origin = plan.frame.World(at.x, at.y, o.bottom) - z * (depth / 2);
-            s2.scope.size = glm::dvec3(o.to - o.from, o.top - o.bottom, depth);
-            s2.geometry = Geometry::MakeBox();
-            s2.color = window ? kGlass : kWood;
+            leaf.scope.axes = glm::dmat3(x, y, z);
+            leaf.scope.origin = plan.frame.World(at.x, at.y, o.bottom) - z * (depth / 2);
+            leaf.scope.size = glm::dvec3(o.to - o.from, o.top - o.bottom, depth);
+            leaf.geometry = Geometry::MakeBox();
+            leaf.color = window ? kGlass : kWood;
             int room = o.exterior ? plan.connections[o.connection].a : plan.windows[o.window].room;
-            if (window && house->windowAssets[o.window] >= 0) {
-                int32_t id = house->windowAssets[o.window];
-                s2.geometry.kind = Geometry::Kind::Faces;
-                s2.geometry.faces = std::shared_ptr<const geom::FaceSet>(prog_.assets[id],
-                                                                          &prog_.assets[id]->faces);
-                s2.asset = id;
-                s2.color = house->roomColors[room];
+            if (window && house.windowAssets[o.window] >= 0) {
+                int32_t id = house.windowAssets[o.window];
+                leaf.geometry.kind = Geometry::Kind::Faces;
+                leaf.geometry.faces = std::shared_ptr<const geom::FaceSet>(
+                    prog_.assets[id], &prog_.assets[id]->faces);
+                leaf.asset = id;
+                leaf.color = house.roomColors[room];
             }
-            emit(room, window ? prog_.windowSymbol : prog_.doorSymbol, s2);
+            emit(room, window ? prog_.windowSymbol : prog_.doorSymbol, leaf);
         }
     }
-    res_.plans.push_back(std::move(plan));
 }
 
 }  // namespace coniectura::eval::detail

@@ -103,7 +103,10 @@ PackOrder OrderParts(const PackOrderRequest &req, base::RandomStream &rng) {
         if (flip) std::reverse(path.begin(), path.end());
         out.order.insert(out.order.end(), path.begin(), path.end());
     };
-    if (first >= 0) append(pathOf[first], first, last >= 0 && pathOf[last] == pathOf[first] ? last : -1);
+    if (first >= 0) {
+        bool together = last >= 0 && pathOf[last] == pathOf[first];
+        append(pathOf[first], first, together ? last : -1);
+    }
     for (int p : middle) append(p, -1, -1);
     if (last >= 0 && (first < 0 || pathOf[last] != pathOf[first])) append(pathOf[last], -1, last);
     return out;

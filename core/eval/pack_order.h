@@ -29,8 +29,9 @@ struct PackOrder {
 
 // Pairs are taken in the given order; a pair that would give a part a third
 // neighbour or close a cycle cannot be met with the earlier ones and is
-// dropped (a pair given twice is simply met once). The result is uniform over the orders that meet the pairs kept
-// and the first/last demands (those that cannot be met are dropped too).
+// dropped (a pair given twice is simply met once). The result is uniform
+// over the orders that meet the pairs kept and the first/last demands (those
+// that cannot be met are dropped too).
 PackOrder OrderParts(const PackOrderRequest &request, base::RandomStream &rng);
 
 }  // namespace coniectura::eval

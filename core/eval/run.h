@@ -89,6 +89,16 @@ struct Ctx {
     int32_t NextOrdinal(int32_t symbol) { return detail::NextOrdinal(counters, symbol); }
 };
 
+// The axis a pack's shape is flat along: a face's normal axis, or y (up) for
+// a volume.
+inline int FlatAxis(const Shape &s) {
+    if (s.geometry.kind == Geometry::Kind::Rect) return s.geometry.flatAxis;
+    for (int a : {1, 0, 2}) {
+        if (s.scope.size[a] == 0) return a;
+    }
+    return 1;
+}
+
 // What the measure pass of a pack learns about one part before placing it:
 // the size it asks for (0 on an axis: any) and the shape names inside it.
 // A part is elastic along an axis where it takes more room than it asks for:
@@ -96,6 +106,8 @@ struct Ctx {
 struct Measured {
     glm::dvec3 size{0.0};
     glm::bvec3 elastic{true};
+    bool stated = false;  // by size(), room() or a pack (else: any size, elastic)
+    bool rooms = false;   // room() inside: a part of a house
     std::vector<int32_t> symbols;
 };
 
@@ -123,8 +135,6 @@ struct House {
 struct Frame {
     const Value *params = nullptr;
 };
-
-
 
 inline double AsNumber(const Value &v, const FileLoc &loc, const char *what) {
     if (const double *d = std::get_if<double>(&v)) return *d;
@@ -205,6 +215,9 @@ class Run {
                       Measured &out);
     Measured MeasurePack(const CItem &item, Shape &cur, const Frame &f, MeasureCtx &ctx);
     void FinishHouse(const FileLoc &loc);
+    void ResolveConnections(House &house);
+    void RecordHouseOutcome(const House &house, const FileLoc &loc);
+    void EmitHouseLeaves(const House &house, const FileLoc &loc);
     void Violation(const FileLoc &loc, std::string message);
 
     const Program &prog_;

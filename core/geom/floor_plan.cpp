@@ -233,13 +233,20 @@ bool Crowds(const WallSegment &w, double from, double width) {
     return false;
 }
 
+// The wall an opening keeps to each end of its segment: kMinPier beyond the half thickness
+// of the wall that meets it there (every segment ends where another wall meets it), so the
+// opening's width is its clear width.
+double EndMargin(const WallSegment &w) {
+    return kMinPier + w.thickness / 2;
+}
+
 // The start of the free place nearest the middle of the wall for an opening `width` wide:
-// kMinPier of wall to both ends and to every opening already cut. The nearest free place is
+// EndMargin to both ends and kMinPier to every opening already cut. The nearest free place is
 // the middle itself or one end of a free stretch, so only those are tried; distances within
 // kEps are a tie (shifting around a centred opening is symmetric up to rounding) and go to
 // the smaller start. Nothing when no place is free.
 std::optional<double> FreeFrom(const WallSegment &w, double width) {
-    double lo = kMinPier, hi = Length(w) - kMinPier - width;
+    double lo = EndMargin(w), hi = Length(w) - EndMargin(w) - width;
     if (hi < lo - kEps) return std::nullopt;
     hi = std::max(hi, lo);
     double middle = std::clamp((Length(w) - width) / 2, lo, hi);
@@ -277,7 +284,7 @@ int StreetWall(const FloorPlan &plan, double frontV, const PlanConnection &c) {
     auto outside = [&](const WallSegment &w) { return OutsideOf(w, c.a); };
     int front = LongestWall(plan.walls, [&](const WallSegment &w) {
         return outside(w) && w.a.y == frontV && w.b.y == frontV &&
-               Length(w) + kEps >= c.width + 2 * kMinPier;
+               Length(w) + kEps >= c.width + 2 * EndMargin(w);
     });
     return front >= 0 ? front : LongestWall(plan.walls, outside);
 }
@@ -353,13 +360,11 @@ bool Passable(const FloorPlan &plan, int index, double minWidth, double minHeigh
     return false;
 }
 
-}  // namespace
-
-// Segments run towards +u or +v, so one continuing another straight on
-// starts where it ends, in the same direction.
+// Half the thickness more at every end no collinear segment continues (a
+// corner, a T's stem), so walls meeting there close it. Segments run along +u
+// or +v: a continuation has the same direction and starts where the other
+// ends, so ends are matched through sorted lists.
 void ExtendEnds(std::vector<WallSegment> &walls) {
-    // Segments run along +u or +v: a continuation has the same direction and
-    // starts where the other ends, so ends are matched through a sorted list.
     auto along = [](const WallSegment &w) { return w.b.y == w.a.y ? 0 : 1; };
     struct End {
         int dir;
@@ -382,6 +387,8 @@ void ExtendEnds(std::vector<WallSegment> &walls) {
         w.extendB = continuedB ? 0 : w.thickness / 2;
     }
 }
+
+}  // namespace
 
 void BuildWalls(FloorPlan &plan) {
     std::vector<Box> boxes = SnappedRooms(plan.rooms);

@@ -113,9 +113,11 @@ struct FloorPlan {
 // Details: coordinates within 1e-9 m are one coordinate (snapped once, see
 // floor_plan.cpp); rooms without area get no walls. Walls are sorted by a,
 // then b (u before v), and replace any earlier ones; met/wall/placed/centre
-// are recomputed. An opening keeps 0.1 m of wall to both ends of its segment,
-// to every other opening on it, and above it: a segment shorter than width +
-// 0.2 m takes none, and the top is min(height, wall height − 0.1) (windows:
+// are recomputed. An opening keeps 0.1 m of wall beyond the half thickness of
+// the walls meeting its segment's ends (so its width is its clear width), 0.1 m
+// to every other opening on it, and 0.1 m above it: a segment shorter than
+// width + thickness + 0.2 m takes none, and the top is min(height, wall height
+// − 0.1) (windows:
 // from max(sill, 0) to min(sill + height, wall height − 0.1)). When the middle
 // is taken the opening moves to the nearest free place (ties: towards a); with
 // none free, or no height left, the connection stays unmet (the window
@@ -135,8 +137,9 @@ void BuildWalls(FloorPlan &plan);
 // Newell normal points out; reveals face into the opening). Face pieces come
 // from CGAL's vertical decomposition of the face minus the openings (pieces
 // sorted, so the output does not depend on CGAL's internal order). There is no
-// bottom face (the wall stands on the floor), and ends are cut square at the
-// segment's end points: walls meeting at a corner are not joined. Openings are
+// bottom face (the wall stands on the floor); the solid runs from −extendA to
+// length + extendB along the segment, so walls meeting at a corner or a T close
+// it (they overlap there, inside the wall material). Openings are
 // clipped to the wall face and must not overlap (BuildWalls guarantees both).
 // Empty for an invalid index, a segment without length or height, a negative
 // thickness, or should CGAL fail. A zero thickness gives the two faces only.

@@ -176,6 +176,9 @@ TEST(HouseLayout, DomusKeepsEveryInvariantOnEveryHypothesis) {
         ASSERT_EQ(r.plans.size(), 1u);
         const geom::FloorPlan &plan = r.plans[0];
         CheckPlan(plan, seed);
+        // The house stands at the front of its 40 × 60 m lot, centred across.
+        EXPECT_NEAR(plan.containers[0].max.y, 60, kEps);
+        EXPECT_NEAR(plan.containers[0].min.x + plan.containers[0].max.x, 40, kEps);
         EXPECT_TRUE(r.violations.empty()) << r.violations[0].ToString();
         EXPECT_EQ(Report(r, "house.unmetConnections"), 0);
         EXPECT_EQ(Report(r, "house.unreachableRooms"), 0);

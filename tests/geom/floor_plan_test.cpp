@@ -206,19 +206,21 @@ TEST(FloorPlan, DoorTopKeepsWallAbove) {
 }
 
 TEST(FloorPlan, ConnectionUnmetWhenSharedWallTooShort) {
-    // The rooms share 1 m of wall: a 0.9 m door needs 1.1 m, a 0.8 m one just fits.
-    FloorPlan plan = Plan({Room(0, 0, 4, 3), Room(4, 2, 7, 5)});
+    // The rooms share 1.5 m of wall. The walls meeting its ends take half their 0.45 m
+    // each, and 0.1 m of wall stays beside the opening: a 0.9 m door needs 1.55 m, a
+    // 0.8 m one fits, in the middle.
+    FloorPlan plan = Plan({Room(0, 0, 4, 3), Room(4, 1.5, 7, 5)});
     plan.connections = {Connect(0, 1, 0.9), Connect(0, 1, 0.8)};
     BuildWalls(plan);
     EXPECT_FALSE(plan.connections[0].met);
     EXPECT_EQ(plan.connections[0].wall, -1);
     ASSERT_TRUE(plan.connections[1].met);
     const WallSegment &w = plan.walls[plan.connections[1].wall];
-    EXPECT_EQ(w.a, dvec2(4, 2));
+    EXPECT_EQ(w.a, dvec2(4, 1.5));
     EXPECT_EQ(w.b, dvec2(4, 3));
     ASSERT_EQ(w.openings.size(), 1u);
-    EXPECT_NEAR(w.openings[0].from, 0.1, 1e-12);
-    EXPECT_NEAR(w.openings[0].to, 0.9, 1e-12);
+    EXPECT_NEAR(w.openings[0].from, 0.35, 1e-12);
+    EXPECT_NEAR(w.openings[0].to, 1.15, 1e-12);
 }
 
 TEST(FloorPlan, ConnectionBetweenRoomsThatDoNotTouchIsUnmet) {
