@@ -10,70 +10,13 @@
 #include <vector>
 
 #include "core/export/color.h"
+#include "core/export/xml_text.h"
 
 namespace coniectura::exporter {
 
 namespace {
 
 // --- Text ----------------------------------------------------------------------------------
-
-// The length of the UTF-8 sequence at s[i] when it encodes a character XML 1.0 allows, else
-// 0: malformed or truncated sequences, overlong forms, surrogates, code points above
-// U+10FFFF, U+FFFE and U+FFFF, and control characters other than tab, LF and CR.
-size_t XmlCharLength(std::string_view s, size_t i) {
-    auto c = static_cast<unsigned char>(s[i]);
-    size_t len = c < 0x80           ? 1
-                 : (c >> 5) == 0x6  ? 2
-                 : (c >> 4) == 0xE  ? 3
-                 : (c >> 3) == 0x1E ? 4
-                                    : 0;
-    if (len == 0 || i + len > s.size()) return 0;
-    char32_t cp = len == 1 ? c : c & (0x7Fu >> len);
-    for (size_t k = 1; k < len; ++k) {
-        auto d = static_cast<unsigned char>(s[i + k]);
-        if ((d & 0xC0) != 0x80) return 0;
-        cp = (cp << 6) | (d & 0x3F);
-    }
-    static constexpr std::array<char32_t, 5> kShortest = {0, 0, 0x80, 0x800, 0x10000};
-    if (cp < kShortest[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-    if (cp == 0xFFFE || cp == 0xFFFF) return 0;
-    if (cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r') return 0;
-    return len;
-}
-
-// `s` as XML text, good both as element content and inside a double-quoted attribute.
-// Tab and line breaks become character references because attribute-value normalisation
-// would turn raw ones into spaces.
-std::string Escape(std::string_view s) {
-    std::string out;
-    out.reserve(s.size());
-    for (size_t i = 0; i < s.size();) {
-        size_t len = XmlCharLength(s, i);
-        if (len == 0) {
-            out += "\xEF\xBF\xBD";  // U+FFFD for the offending byte
-            ++i;
-            continue;
-        }
-        if (len > 1) {
-            out.append(s, i, len);
-            i += len;
-            continue;
-        }
-        switch (s[i]) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        case '\t': out += "&#9;"; break;
-        case '\n': out += "&#10;"; break;
-        case '\r': out += "&#13;"; break;
-        default: out += s[i];
-        }
-        ++i;
-    }
-    return out;
-}
 
 // Code points in valid UTF-8 (bytes that are not continuation bytes).
 size_t CodePoints(std::string_view s) {
@@ -195,9 +138,9 @@ void AppendRooms(std::string &svg, const geom::FloorPlan &plan, const View &view
     for (const geom::PlanRoom &r : plan.rooms) {
         glm::dvec2 p = view(r.min), q = view(r.max);
         glm::dvec2 lo = glm::min(p, q), hi = glm::max(p, q);
-        svg += "<g class=\"room\" data-key=\"" + Escape(r.key) + "\" data-label=\"" +
-               Escape(r.label) + "\"><title>" +
-               (r.label.empty() ? Escape(r.key) : Escape(r.label) + " (" + Escape(r.key) + ")") +
+        svg += "<g class=\"room\" data-key=\"" + XmlText(r.key) + "\" data-label=\"" +
+               XmlText(r.label) + "\"><title>" +
+               (r.label.empty() ? XmlText(r.key) : XmlText(r.label) + " (" + XmlText(r.key) + ")") +
                "</title><rect x=\"" + Num(lo.x) + "\" y=\"" + Num(lo.y) + "\" width=\"" +
                Num(hi.x - lo.x) + "\" height=\"" + Num(hi.y - lo.y) + "\"/>";
         auto [text, size] = o.showLabels
@@ -207,7 +150,7 @@ void AppendRooms(std::string &svg, const geom::FloorPlan &plan, const View &view
             glm::dvec2 c = (lo + hi) / 2.0;
             svg += "<text class=\"label\" x=\"" + Num(c.x) + "\" y=\"" + Num(c.y) +
                    "\" dy=\"0.35em\" text-anchor=\"middle\" font-size=\"" + Num(size) +
-                   "\" fill=\"" + Hex(o.palette.ink) + "\" stroke=\"none\">" + Escape(text) +
+                   "\" fill=\"" + Hex(o.palette.ink) + "\" stroke=\"none\">" + XmlText(text) +
                    "</text>";
         }
         svg += "</g>\n";
@@ -256,7 +199,7 @@ void AppendOpenings(std::string &svg, const geom::FloorPlan &plan, const View &v
             bool known = !window && op.connection >= 0 &&
                          op.connection < static_cast<int>(plan.connections.size());
             if (known && !plan.connections[op.connection].declared.empty())
-                svg += "<title>" + Escape(plan.connections[op.connection].declared) + "</title>";
+                svg += "<title>" + XmlText(plan.connections[op.connection].declared) + "</title>";
             std::array<glm::dvec2, 4> gap = f.Band(from, to, f.thickness / 2);
             for (glm::dvec2 &p : gap) p = view(p);
             svg += Quad(gap, " class=\"gap\" stroke=\"none\"");
@@ -298,10 +241,10 @@ void AppendUnmet(std::string &svg, const geom::FloorPlan &plan, const View &view
         // The street lies in front of the house: the front edge straight below the room.
         glm::dvec2 b = street ? glm::dvec2(a.x, bounds.max.y) : centre(c.b);
         glm::dvec2 pa = view(a), pb = view(b), m = (pa + pb) / 2.0;
-        body += "<g class=\"unmet\" data-declared=\"" + Escape(c.declared) + "\" data-from=\"" +
-                Escape(plan.rooms[c.a].key) + "\" data-to=\"" +
-                (street ? std::string("street") : Escape(plan.rooms[c.b].key)) + "\"><title>" +
-                Escape(c.declared.empty() ? "connection not met" : c.declared + " not met") +
+        body += "<g class=\"unmet\" data-declared=\"" + XmlText(c.declared) + "\" data-from=\"" +
+                XmlText(plan.rooms[c.a].key) + "\" data-to=\"" +
+                (street ? std::string("street") : XmlText(plan.rooms[c.b].key)) + "\"><title>" +
+                XmlText(c.declared.empty() ? "connection not met" : c.declared + " not met") +
                 "</title>" + Line(pa, pb, " stroke-dasharray=\"6 4\"") + "<path d=\"M" +
                 Point(m + glm::dvec2(-4, -4)) + " L" + Point(m + glm::dvec2(4, 4)) + " M" +
                 Point(m + glm::dvec2(-4, 4)) + " L" + Point(m + glm::dvec2(4, -4)) +
@@ -377,7 +320,7 @@ std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + Num(width) +
            "\" height=\"" + Num(height) + "\" viewBox=\"0 0 " + Num(width) + " " + Num(height) +
            "\" font-family=\"DejaVu Sans, Verdana, sans-serif\">\n";
-    if (!o.title.empty()) svg += "<title>" + Escape(o.title) + "</title>\n";
+    if (!o.title.empty()) svg += "<title>" + XmlText(o.title) + "</title>\n";
     svg += "<desc>Floor plan, 1 m = " + Num(view.scale) +
            " units. The front (v = max) is at the bottom, v grows downwards; u grows to the " +
            (view.uLeftward ? "left" : "right") +
@@ -386,7 +329,7 @@ std::string PlanSvg(const geom::FloorPlan &plan, const PlanSvgOptions &o) {
            "\" fill=\"" + Hex(o.palette.background) + "\"/>\n";
     if (!o.title.empty()) {
         svg += "<text class=\"title\" x=\"" + Num(margin) + "\" y=\"" + Num(margin + 15) +
-               "\" font-size=\"16\" fill=\"" + Hex(o.palette.ink) + "\">" + Escape(o.title) +
+               "\" font-size=\"16\" fill=\"" + Hex(o.palette.ink) + "\">" + XmlText(o.title) +
                "</text>\n";
     }
     if (!empty) {
