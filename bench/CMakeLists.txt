@@ -5,3 +5,6 @@ foreach(src ${BENCH_SOURCES})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE coniectura_studies benchmark::benchmark)
 endforeach()
+# The start-up benchmark runs the command itself.
+add_dependencies(startup_bench coniectura)
+target_compile_definitions(startup_bench PRIVATE CONIECTURA_BIN="$<TARGET_FILE:coniectura>")

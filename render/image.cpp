@@ -1,7 +1,5 @@
 #include "render/image.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -10,6 +8,7 @@
 #include <limits>
 
 #include "core/base/file_util.h"
+#include "render/codec.h"
 
 namespace coniectura::render {
 
@@ -69,42 +68,18 @@ FloatImage FramebufferChannels(const Framebuffer &fb) {
 
 namespace {
 
-// Encodes through an in-memory proxy; every format used here supports one.
-std::string Encode(const std::string &format, const OIIO::ImageSpec &spec, const void *data,
-                   std::vector<uint8_t> &out, const std::string &nameForErrors) {
-    out.clear();
-    OIIO::Filesystem::IOVecOutput proxy(out);
-    auto writer = OIIO::ImageOutput::create(format);
-    if (!writer) return "cannot write '" + nameForErrors + "': no " + format + " writer";
-    if (!writer->supports("ioproxy")) {
-        return "cannot write '" + nameForErrors + "': the " + format + " writer takes no proxy";
-    }
-    writer->set_ioproxy(&proxy);
-    if (!writer->open(nameForErrors, spec) || !writer->write_image(spec.format, data) ||
-        !writer->close()) {
-        return "cannot write '" + nameForErrors + "': " + writer->geterror();
-    }
-    return {};
-}
-
 std::string WriteBytes(const std::string &path, const std::vector<uint8_t> &bytes) {
     return base::WriteFileAtomic(
         path, std::string_view(reinterpret_cast<const char *>(bytes.data()), bytes.size()));
 }
 
-OIIO::ImageSpec Spec8(const Image8 &image) {
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-    return spec;
-}
-
 }  // namespace
 
 std::string EncodePng(const Image8 &image, std::vector<uint8_t> &out, const PngOptions &options) {
-    OIIO::ImageSpec spec = Spec8(image);
-    spec.attribute("png:compressionLevel", std::clamp(options.compressionLevel, 0, 9));
-    // libpng's PNG_FILTER_SUB; 0 lets libpng choose (adaptive, slower).
-    spec.attribute("png:filter", options.subFilter ? 0x10 : 0);
-    return Encode("png", spec, image.pixels.data(), out, "image.png");
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) return "cannot encode a PNG image: " + err;
+    return api->encodePng(image, options, out);
 }
 
 std::string WritePng(const std::string &path, const Image8 &image, const PngOptions &options) {
@@ -115,10 +90,11 @@ std::string WritePng(const std::string &path, const Image8 &image, const PngOpti
 }
 
 std::string WriteJpeg(const std::string &path, const Image8 &image, int quality) {
-    OIIO::ImageSpec spec = Spec8(image);
-    spec.attribute("CompressionQuality", std::clamp(quality, 1, 100));
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) return "cannot write '" + path + "': " + err;
     std::vector<uint8_t> bytes;
-    std::string err = Encode("jpeg", spec, image.pixels.data(), bytes, path);
+    err = api->encodeJpeg(image, quality, path, bytes);
     if (!err.empty()) return err;
     return WriteBytes(path, bytes);
 }
@@ -128,65 +104,33 @@ std::string WriteExr(const std::string &path, const FloatImage &image, const Exr
     if (nc == 0 || image.data.size() != size_t(image.width) * image.height * nc) {
         return "cannot write '" + path + "': channel data does not match the image size";
     }
-    OIIO::ImageSpec spec(image.width, image.height, nc,
-                         options.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-    spec.channelnames = image.channels;
-    spec.alpha_channel = -1;
-    spec.z_channel = -1;
-    spec.attribute("compression", options.compression);
-    // OIIO's OpenEXR writer stamps the current time as capDate unless DateTime
-    // is set: an empty one keeps the bytes reproducible (capDate stays empty).
-    spec.attribute("DateTime", "");
-    for (const auto &[name, value] : image.attributes) spec.attribute(name, value);
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) return "cannot write '" + path + "': " + err;
     std::vector<uint8_t> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
-    auto writer = OIIO::ImageOutput::create("openexr");
-    if (!writer) return "cannot write '" + path + "': no OpenEXR writer";
-    writer->set_ioproxy(&proxy);
-    if (!writer->open(path, spec) ||
-        !writer->write_image(OIIO::TypeDesc::FLOAT, image.data.data()) || !writer->close()) {
-        return "cannot write '" + path + "': " + writer->geterror();
-    }
+    err = api->encodeExr(image, options, path, bytes);
+    if (!err.empty()) return err;
     return WriteBytes(path, bytes);
 }
 
 std::optional<Image8> ReadImage8(const std::string &path, std::string *error) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        if (error) *error = "cannot read '" + path + "': " + OIIO::geterror();
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) {
+        if (error) *error = "cannot read '" + path + "': " + err;
         return std::nullopt;
     }
-    const OIIO::ImageSpec &spec = in->spec();
-    Image8 img(spec.width, spec.height, spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, img.pixels.data())) {
-        if (error) *error = "cannot read '" + path + "': " + in->geterror();
-        return std::nullopt;
-    }
-    return img;
+    return api->readImage8(path, error);
 }
 
 std::optional<FloatImage> ReadFloatImage(const std::string &path, std::string *error) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        if (error) *error = "cannot read '" + path + "': " + OIIO::geterror();
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) {
+        if (error) *error = "cannot read '" + path + "': " + err;
         return std::nullopt;
     }
-    const OIIO::ImageSpec &spec = in->spec();
-    FloatImage img;
-    img.width = spec.width;
-    img.height = spec.height;
-    img.channels = spec.channelnames;
-    img.data.resize(size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.data.data())) {
-        if (error) *error = "cannot read '" + path + "': " + in->geterror();
-        return std::nullopt;
-    }
-    for (const OIIO::ParamValue &p : spec.extra_attribs) {
-        if (p.type() == OIIO::TypeDesc::STRING) {
-            img.attributes.emplace_back(p.name().string(), p.get_string());
-        }
-    }
-    return img;
+    return api->readFloatImage(path, error);
 }
 
 }  // namespace coniectura::render

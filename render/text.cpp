@@ -1,34 +1,23 @@
 #include "render/text.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "render/codec.h"
 
 namespace coniectura::render {
 
 std::string DrawText(Image8 &image, int x, int y, std::string_view text, const TextStyle &style,
                      TextAlign align) {
     if (text.empty() || image.width <= 0 || image.height <= 0) return {};
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-    OIIO::ImageBuf buf(spec, image.pixels.data());  // wraps our pixels: drawn in place
-    float color[4] = {style.color.r, style.color.g, style.color.b, 1.0f};
-    OIIO::ImageBufAlgo::TextAlignX ax =
-        align == TextAlign::Left     ? OIIO::ImageBufAlgo::TextAlignX::Left
-        : align == TextAlign::Center ? OIIO::ImageBufAlgo::TextAlignX::Center
-                                     : OIIO::ImageBufAlgo::TextAlignX::Right;
-    bool ok = OIIO::ImageBufAlgo::render_text(
-        buf, x, y, OIIO::string_view(text.data(), text.size()), style.size, style.font,
-        OIIO::cspan<float>(color, image.channels), ax, OIIO::ImageBufAlgo::TextAlignY::Top, 0,
-        OIIO::ROI(), 1);
-    if (!ok) return "cannot draw text with font '" + style.font + "': " + buf.geterror();
-    return {};
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) return "cannot draw text: " + err;
+    return api->drawText(image, x, y, text, style, align);
 }
 
 glm::ivec2 TextSize(std::string_view text, const TextStyle &style) {
     if (text.empty()) return {0, 0};
-    OIIO::ROI roi = OIIO::ImageBufAlgo::text_size(OIIO::string_view(text.data(), text.size()),
-                                                  style.size, style.font);
-    if (!roi.defined()) return {-1, -1};
-    return {roi.width(), roi.height()};
+    const codec::Api *api = codec::Load(nullptr);
+    if (!api) return {-1, -1};
+    return api->textSize(text, style);
 }
 
 std::string FitText(std::string_view text, int maxWidth, const TextStyle &style) {

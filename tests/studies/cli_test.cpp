@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 
 using coniectura::testing::Coniectura;
 using coniectura::testing::Result;
+using coniectura::testing::Shell;
 using Cli = coniectura::testing::ScratchDir;
 
 TEST_F(Cli, CheckIsCleanOnTheShippedListings) {
@@ -306,6 +307,28 @@ TEST_F(Cli, GltfPassesTheKhronosValidator) {
     char buf[4096];
     while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
     EXPECT_EQ(WEXITSTATUS(pclose(p)), 0) << out;
+}
+
+TEST_F(Cli, CommandsWithoutImagesNeverLoadOpenImageIo) {
+    std::string rules = std::string(CONIECTURA_SOURCE_DIR) + "/rules/paper/listing3.cga";
+    for (const std::string &args :
+         std::vector<std::string>{"--version", "check " + rules, "fmt --check " + rules,
+                                  "stats gof --counts 590,215,195 --p .6,.2,.2",
+                                  "derive " + rules + " -o " + Path("x.glb"),
+                                  "sample " + rules + " --n 5 -o " + Path("s")}) {
+        Result r = Shell("LD_DEBUG=libs " + std::string(CONIECTURA_BIN) + " " + args);
+        EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find("calling init: /lib/x86_64-linux-gnu/libc.so.6"), std::string::npos)
+            << "LD_DEBUG gave no report for " << args;
+        EXPECT_EQ(r.output.find("libOpenImageIO"), std::string::npos) << args;
+        EXPECT_EQ(r.output.find("libconiectura_codec"), std::string::npos) << args;
+    }
+    // A command that writes an image loads the module, and OpenImageIO with it.
+    Result r = Shell("LD_DEBUG=libs " + std::string(CONIECTURA_BIN) + " render " + rules +
+                     " --n 1 --size 32 --spp 1 -o " + Path("r"));
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("libconiectura_codec"), std::string::npos);
+    EXPECT_NE(r.output.find("libOpenImageIO"), std::string::npos);
 }
 
 }  // namespace

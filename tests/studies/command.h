@@ -19,8 +19,9 @@ struct Result {
     std::string output;  // stdout and stderr
 };
 
-inline Result Coniectura(const std::string &args) {
-    std::string cmd = std::string(CONIECTURA_BIN) + " " + args + " 2>&1";
+// Runs a shell command line, its stderr joined to its stdout.
+inline Result Shell(const std::string &commandLine) {
+    std::string cmd = commandLine + " 2>&1";
     Result r;
     FILE *p = popen(cmd.c_str(), "r");
     char buf[4096];
@@ -28,6 +29,10 @@ inline Result Coniectura(const std::string &args) {
     int status = pclose(p);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+inline Result Coniectura(const std::string &args) {
+    return Shell(std::string(CONIECTURA_BIN) + " " + args);
 }
 
 // A fixture with a fresh folder per test, removed afterwards.
