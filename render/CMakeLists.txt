@@ -35,7 +35,7 @@ file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(coniectura_render ${RENDER_SOURCES})
 target_link_libraries(coniectura_render
     PUBLIC coniectura_geom coniectura_base TBB::tbb
-    PRIVATE embree ${CMAKE_DL_LIBS})
+    PRIVATE embree)
 add_dependencies(coniectura_render coniectura_codec)
 # Where the loader looks: beside the executable first, then this build's module.
 set_source_files_properties(codec.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -196,13 +196,15 @@ namespace {
 class Wave {
   public:
     Wave(const Runner &runner, ChunkSink &sink, int64_t piece, int64_t size, int64_t next,
-         int64_t count)
-        : runner_(runner) {
+         int64_t count, int shardIndex = 0, int shardCount = 1)
+        : runner_(runner), piece_(piece), size_(size) {
         const int64_t chunks = (count + size - 1) / size;
         for (int64_t c = 0; c < chunks; ++c) {
             chunks_.push_back({next / size + c, runner.NewAggregate(), {}});
-            resumed_.push_back(sink.Resume(chunks_.back()));
-            if (resumed_.back()) continue;
+            const int64_t index = chunks_.back().index;
+            skipped_.push_back(index % shardCount != shardIndex);
+            resumed_.push_back(!skipped_.back() && sink.Resume(chunks_.back()));
+            if (resumed_.back() || skipped_.back()) continue;
             int64_t end = std::min(next + (c + 1) * size, next + count);
             for (int64_t f = next + c * size; f < end; f += piece) {
                 pieces_.push_back({c, f, std::min(piece, end - f)});
@@ -223,13 +225,27 @@ class Wave {
 
     size_t Size() const { return chunks_.size(); }
     bool Resumed(size_t c) const { return resumed_[c]; }
+    bool Skipped(size_t c) const { return skipped_[c]; }
 
     // Chunk c with its pieces merged in order, stopping at the `maxAccept`-th
     // accepted sample: a piece that overshoots is sampled again up to it, so
     // the kept set never depends on waves.
     SampleChunk &Assemble(size_t c, int64_t maxAccept) {
         SampleChunk &chunk = chunks_[c];
-        if (resumed_[c]) return chunk;
+        if (resumed_[c] && chunk.aggregate.accepted > maxAccept) {
+            // A shard's whole chunk where this run ends inside it: sampled
+            // again, up to the maxAccept-th, as an unsharded run makes it.
+            resumed_[c] = false;
+            chunk.rows.clear();
+            const int64_t first = chunk.index * size_;
+            for (int64_t f = first; f < first + size_; f += piece_) {
+                int64_t left = maxAccept - (chunk.rows.empty() ? 0 : chunk.aggregate.accepted);
+                if (left <= 0) break;
+                Append(chunk, runner_.Chunk(f, piece_, left));
+            }
+            return chunk;
+        }
+        if (resumed_[c] || skipped_[c]) return chunk;
         for (size_t i = 0; i < pieces_.size(); ++i) {
             if (pieces_[i].chunk != static_cast<int64_t>(c)) continue;
             if (chunk.aggregate.accepted >= maxAccept) break;
@@ -237,15 +253,7 @@ class Wave {
             int64_t left = maxAccept - chunk.aggregate.accepted;
             if (r.aggregate.accepted > left)
                 r = runner_.Chunk(pieces_[i].first, pieces_[i].count, left);
-            // The first piece is the chunk so far: taken, not merged into an
-            // empty aggregate (a copy of every element key).
-            if (chunk.rows.empty()) {
-                chunk.aggregate = std::move(r.aggregate);
-            } else {
-                chunk.aggregate.Merge(std::move(r.aggregate));
-            }
-            chunk.rows.insert(chunk.rows.end(), std::make_move_iterator(r.rows.begin()),
-                              std::make_move_iterator(r.rows.end()));
+            Append(chunk, std::move(r));
         }
         return chunk;
     }
@@ -254,9 +262,22 @@ class Wave {
     struct Piece {
         int64_t chunk, first, count;
     };
+
+    // The next piece of a chunk. The first is the chunk so far: taken, not
+    // merged into an empty aggregate (a copy of every element key).
+    static void Append(SampleChunk &chunk, ChunkResult &&r) {
+        if (chunk.rows.empty()) {
+            chunk.aggregate = std::move(r.aggregate);
+        } else {
+            chunk.aggregate.Merge(std::move(r.aggregate));
+        }
+        chunk.rows.insert(chunk.rows.end(), std::make_move_iterator(r.rows.begin()),
+                          std::make_move_iterator(r.rows.end()));
+    }
     const Runner &runner_;
+    int64_t piece_, size_;
     std::vector<SampleChunk> chunks_;
-    std::vector<bool> resumed_;
+    std::vector<bool> resumed_, skipped_;
     std::vector<Piece> pieces_;
     std::vector<ChunkResult> results_;
 };
@@ -295,15 +316,20 @@ SampleRun RunSamples(const eval::Program &program, const std::vector<eval::Initi
     const int64_t wavePieces = std::max<int64_t>(16 * threads, 32);
     const int64_t waveChunks = std::max<int64_t>(1, wavePieces / ((size + piece - 1) / piece));
     Aggregate &total = run.aggregate;
-    for (int64_t next = 0; total.accepted < options.n && !run.hopeless && run.error.empty();) {
-        int64_t remaining = options.n - total.accepted;
-        int64_t chunks = std::min<int64_t>(waveChunks, (remaining + size - 1) / size);
+    const int shards = std::max(options.shardCount, 1);
+    const int64_t target = shards > 1 ? (options.n + shards - 1) / shards : options.n;
+    for (int64_t next = 0; total.accepted < target && !run.hopeless && run.error.empty();) {
+        int64_t remaining = target - total.accepted;
+        int64_t chunks = std::min<int64_t>(waveChunks, (remaining + size - 1) / size) * shards;
         int64_t count = std::min(chunks * size, maxAttempts - next);
         if (count <= 0) break;
-        Wave wave(runner, sink, piece, size, next, count);
+        Wave wave(runner, sink, piece, size, next, count, options.shardIndex, shards);
         wave.Sample(arena);
-        for (size_t c = 0; c < wave.Size() && total.accepted < options.n; ++c) {
-            SampleChunk &chunk = wave.Assemble(c, options.n - total.accepted);
+        for (size_t c = 0; c < wave.Size() && total.accepted < target; ++c) {
+            if (wave.Skipped(c)) continue;
+            // A shard keeps its chunks whole: where the study ends is known
+            // only once every shard's chunks are together.
+            SampleChunk &chunk = wave.Assemble(c, shards > 1 ? size : options.n - total.accepted);
             run.error = sink.Take(chunk, wave.Resumed(c));
             if (!run.error.empty()) break;
             run.attempts += static_cast<int64_t>(chunk.rows.size());
@@ -313,7 +339,7 @@ SampleRun RunSamples(const eval::Program &program, const std::vector<eval::Initi
         next += count;
         if (progress) progress(total.accepted, run.attempts);
     }
-    if (!run.hopeless && run.error.empty() && total.accepted < options.n) {
+    if (!run.hopeless && run.error.empty() && total.accepted < target) {
         run.hopeless = true;
         run.stopReason = "stopped after " + std::to_string(run.attempts) + " attempts with " +
                          std::to_string(total.accepted) + " accepted samples";

@@ -41,6 +41,14 @@ struct SampleOptions {
     int64_t hopelessAfter = 100'000;
     double hopelessRate = 1e-4;
     int64_t maxAttempts = 0;  // 0: n * 10,000 + hopelessAfter
+    // Shard `shardIndex` of `shardCount` (job arrays, MPI ranks): only chunks
+    // k with k % shardCount == shardIndex are sampled, each whole, until the
+    // shard's accepted samples reach its share, ceil(n / shardCount) (or the
+    // hopelessness rule stops it on its own counts). The run then holds those
+    // chunks only; a resumed run over every shard's chunk files completes the
+    // study (the chunks it needs and no shard made it samples itself, a last
+    // chunk that a shard made whole it samples again up to the n-th).
+    int shardIndex = 0, shardCount = 1;
 };
 
 struct SampleRun {

@@ -19,6 +19,7 @@ packages=(
     nlohmann-json3-dev    # JSON, glTF
     libboost-dev libboost-math-dev # distributions
     libtinyobjloader-dev  # OBJ assets
+    libopenmpi-dev openmpi-bin # MPI: studies over several processes or machines
     libgtest-dev libgmock-dev # tests
     libbenchmark-dev      # benchmarks
     fonts-dejavu-core     # captions on contact sheets

@@ -7,3 +7,21 @@ target_link_libraries(coniectura_studies PUBLIC coniectura_sampler coniectura_ex
     CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::TOMLPP TBB::tbb)
 add_executable(coniectura main.cpp)
 target_link_libraries(coniectura PRIVATE coniectura_studies)
+
+# MPI (Open MPI from Debian's libopenmpi-dev), when present: `mpirun -n R
+# coniectura study run` spreads a study's chunks over the ranks. MPI lives in
+# libconiectura_mpi.so, loaded only under mpirun (studies/ranks.h).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+    message(STATUS "Coniectura: MPI found (${MPI_CXX_LIBRARIES}); building the MPI module")
+    add_library(coniectura_mpi MODULE mpi/mpi_module.cpp)
+    target_link_libraries(coniectura_mpi PRIVATE coniectura_options MPI::MPI_CXX)
+    set_target_properties(coniectura_mpi PROPERTIES
+        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    add_dependencies(coniectura_studies coniectura_mpi)
+    set_source_files_properties(ranks.cpp PROPERTIES COMPILE_DEFINITIONS
+        "CONIECTURA_MPI_FILE=\"$<TARGET_FILE_NAME:coniectura_mpi>\";CONIECTURA_MPI_MODULE=\"$<TARGET_FILE:coniectura_mpi>\"")
+else()
+    message(STATUS "Coniectura: no MPI found; `study run` runs in one process "
+                   "(install libopenmpi-dev for mpirun)")
+endif()

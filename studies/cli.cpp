@@ -33,6 +33,7 @@
 #include "sampler/stats/intervals.h"
 #include "sampler/tables.h"
 #include "studies/prepared.h"
+#include "studies/ranks.h"
 #include "studies/study_file.h"
 #include "studies/study_runner.h"
 
@@ -629,10 +630,19 @@ void AddStatsCommands(CLI::App &app, StatsArgs &a) {
 }
 
 struct StudyArgs {
-    std::string file;
+    std::string file, shard;
+    std::vector<std::string> mergeDirs;
     RunOptions run;
-    CLI::App *runCommand = nullptr, *checkCommand = nullptr;
+    CLI::App *runCommand = nullptr, *checkCommand = nullptr, *mergeCommand = nullptr;
 };
+
+// The run options a study run and a merge share.
+void AddRunOutputOptions(CLI::App &cmd, RunOptions &ro) {
+    cmd.add_flag("--quiet", ro.quiet, "no progress on stderr");
+    cmd.add_flag("--json", ro.json, "print a machine-readable summary on stdout");
+    cmd.add_option("--threads", ro.threads, "threads (default: the study's, else all cores)")
+        ->check(CLI::Range(0, 1024));
+}
 
 void AddStudyCommands(CLI::App &app, StudyArgs &a) {
     CLI::App *study = app.add_subcommand("study", "run a study file");
@@ -643,11 +653,19 @@ void AddStudyCommands(CLI::App &app, StudyArgs &a) {
     a.runCommand->add_option("-o,--output", ro.output, "output folder (default out/<study name>)");
     a.runCommand->add_flag("--resume", ro.resume,
                            "finish an interrupted run, keeping its finished chunks");
-    a.runCommand->add_flag("--quiet", ro.quiet, "no progress on stderr");
-    a.runCommand->add_flag("--json", ro.json, "print a machine-readable summary on stdout");
     a.runCommand
-        ->add_option("--threads", ro.threads, "threads (default: the study's, else all cores)")
-        ->check(CLI::Range(0, 1024));
+        ->add_option("--shard", a.shard,
+                     "I/N: sample only shard I of N (0 <= I < N) into the output's chunk files; "
+                     "then `study merge`")
+        ->check([](const std::string &v) {
+            return ParseShard(v) ? std::string() : "expected I/N with 0 <= I < N, got '" + v + "'";
+        });
+    AddRunOutputOptions(*a.runCommand, ro);
+    a.mergeCommand = study->add_subcommand(
+        "merge", "put the shards of a study together and finish it (tables, pictures, report)");
+    a.mergeCommand->add_option("DIR", a.mergeDirs, "shard output folders")->required();
+    a.mergeCommand->add_option("-o,--output", ro.output, "output folder (default: the first DIR)");
+    AddRunOutputOptions(*a.mergeCommand, ro);
     a.checkCommand = study->add_subcommand("check", "check a study file and what it names");
     a.checkCommand->add_option("STUDY", a.file, "study file (.toml)")->required();
 }
@@ -687,7 +705,16 @@ int RunCli(int argc, char **argv) {
     if (*stats.compare) return StatsCompare(stats.dirA, stats.dirB, stats.output);
     if (*study.runCommand) {
         study.run.command = CommandLine(argc, argv);
+        if (auto shard = ParseShard(study.shard)) {
+            study.run.shardIndex = shard->first;
+            study.run.shardCount = shard->second;
+        }
+        if (LaunchedOnRanks()) return RunStudyOnRanks(study.file, study.run, argc, argv);
         return RunStudy(study.file, study.run);
+    }
+    if (*study.mergeCommand) {
+        study.run.command = CommandLine(argc, argv);
+        return MergeShards(study.mergeDirs, study.run);
     }
     if (*study.checkCommand) return CheckStudy(study.file);
     if (*render) return Render(renderArgs);

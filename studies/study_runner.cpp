@@ -334,6 +334,62 @@ nlohmann::ordered_json Provenance(const Prepared &p, const RunOptions &options,
 }
 
 // The end of a run: the --json summary on stdout, a line on stderr.
+// The chunk folder of a run in `dir`: emptied for a fresh run; kept for a
+// resumed run or a shard (shards of one study may share it), which may only
+// continue chunks of the same inputs. Records the inputs' fingerprint and the
+// study's path (for `study merge`). Returns 0 or the exit code.
+int OpenChunkFolder(const Prepared &p, const std::string &dir, const RunOptions &options) {
+    std::error_code ec;
+    std::string chunks = dir + "/.chunks";
+    std::string fingerprintPath = chunks + "/fingerprint";
+    if (options.resume || options.shardCount > 0) {
+        std::optional<std::string> fp = base::ReadFile(fingerprintPath);
+        if (fp && *fp != p.fingerprint + "\n") {
+            std::cerr << "coniectura study: " << dir << " holds chunks of different inputs (the "
+                      << "study, rules or footprints changed); run without --resume"
+                      << (options.shardCount > 0 ? ", or shard into an empty folder" : "") << '\n';
+            return kExitData;
+        }
+    } else {
+        fs::remove_all(chunks, ec);
+    }
+    fs::create_directories(chunks, ec);
+    if (ec) {
+        std::cerr << "coniectura study: cannot create " << chunks << ": " << ec.message() << '\n';
+        return kExitIo;
+    }
+    // The report is the proof of completion: remove a stale one first.
+    fs::remove(dir + "/report.html", ec);
+    std::string err = base::WriteFileAtomic(fingerprintPath, p.fingerprint + "\n");
+    if (err.empty()) {
+        // As given (the tables name it so) and absolute (to find it from elsewhere).
+        err = base::WriteFileAtomic(
+            chunks + "/study", p.study.path + "\n" + fs::absolute(p.study.path).string() + "\n");
+    }
+    if (!err.empty()) {
+        std::cerr << "coniectura study: " << err << '\n';
+        return kExitIo;
+    }
+    return 0;
+}
+
+// The end of a `--shard` run: its chunks are on disk; the tables wait for
+// `study merge`.
+int ShardDone(const Prepared &p, const std::string &dir, const ChunkedRun &chunked, bool quiet) {
+    if (chunked.run.hopeless) {
+        std::cerr << "coniectura study: shard " << p.options.shardIndex << "/"
+                  << p.options.shardCount << ": " << chunked.run.stopReason << '\n';
+        return kExitFailed;
+    }
+    if (!quiet) {
+        std::cerr << "study " << p.study.name << ": shard " << p.options.shardIndex << "/"
+                  << p.options.shardCount << " holds " << chunked.run.aggregate.accepted
+                  << " hypotheses (" << chunked.resumedChunks << " of its chunks resumed) in "
+                  << dir << "/.chunks; finish with: coniectura study merge " << dir << '\n';
+    }
+    return 0;
+}
+
 void PrintSummary(const Prepared &p, const RunOptions &options, const std::string &dir,
                   const sampler::SampleRun &run, double secs, const Timings &timings) {
     if (options.json) {
@@ -360,6 +416,15 @@ void PrintSummary(const Prepared &p, const RunOptions &options, const std::strin
 
 }  // namespace
 
+int OpenStudyOutput(const std::string &studyPath, const RunOptions &options) {
+    base::DiagnosticSink sink;
+    std::optional<Prepared> p = Prepare(studyPath, options.threads, sink);
+    for (const base::Diagnostic &d : sink.Sorted()) std::cerr << d.ToString() << '\n';
+    if (!p || sink.HasErrors()) return kExitData;
+    return OpenChunkFolder(*p, options.output.empty() ? "out/" + p->study.name : options.output,
+                           options);
+}
+
 int RunStudy(const std::string &studyPath, const RunOptions &options) {
     auto wallStart = std::chrono::system_clock::now();
     auto start = std::chrono::steady_clock::now();
@@ -373,34 +438,10 @@ int RunStudy(const std::string &studyPath, const RunOptions &options) {
     if (!prepared || sink.HasErrors()) return kExitData;
     Prepared &p = *prepared;
     std::string dir = options.output.empty() ? "out/" + p.study.name : options.output;
+    p.options.shardIndex = options.shardIndex;
+    p.options.shardCount = std::max(options.shardCount, 1);
 
-    // Nothing is written before the study is known to be valid; a resumed run
-    // must continue the same inputs.
-    std::error_code ec;
-    std::string chunks = dir + "/.chunks";
-    std::string fingerprintPath = chunks + "/fingerprint";
-    if (options.resume) {
-        std::optional<std::string> fp = base::ReadFile(fingerprintPath);
-        if (fp && *fp != p.fingerprint + "\n") {
-            std::cerr << "coniectura study: " << dir << " holds chunks of different inputs (the "
-                      << "study, rules or footprints changed); run without --resume\n";
-            return kExitData;
-        }
-    } else {
-        fs::remove_all(chunks, ec);
-    }
-    fs::create_directories(chunks, ec);
-    if (ec) {
-        std::cerr << "coniectura study: cannot create " << chunks << ": " << ec.message() << '\n';
-        return kExitIo;
-    }
-    // The report is the proof of completion: remove a stale one first.
-    fs::remove(dir + "/report.html", ec);
-    std::string err = base::WriteFileAtomic(fingerprintPath, p.fingerprint + "\n");
-    if (!err.empty()) {
-        std::cerr << "coniectura study: " << err << '\n';
-        return kExitIo;
-    }
+    if (int code = OpenChunkFolder(p, dir, options); code != 0) return code;
 
     Timings timings;
     auto t0 = std::chrono::steady_clock::now();
@@ -410,13 +451,15 @@ int RunStudy(const std::string &studyPath, const RunOptions &options) {
         std::cerr << "coniectura study: " << chunked.error << '\n';
         return kExitIo;
     }
+    if (options.shardCount > 0) return ShardDone(p, dir, chunked, options.quiet);
     if (chunked.run.hopeless) {
         std::cerr << "coniectura study: " << chunked.run.stopReason << "; no report written\n";
         return kExitFailed;
     }
     int64_t chunkCount = (chunked.run.attempts + p.study.chunk - 1) / p.study.chunk;
     t0 = std::chrono::steady_clock::now();
-    err = base::WriteFileAtomic(dir + "/samples.csv", ConcatenateRows(p, chunks, chunkCount));
+    std::string err = base::WriteFileAtomic(dir + "/samples.csv",
+                                            ConcatenateRows(p, dir + "/.chunks", chunkCount));
     // The tables name the study, not how it was invoked (-o, --resume,
     // --threads change nothing in them); provenance.json has the command.
     sampler::StudyInfo info = TablesInfo(p, "coniectura study run " + p.study.path);

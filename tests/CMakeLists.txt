@@ -46,3 +46,13 @@ add_test(NAME output_hashes
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/output-hashes.sh --no-images
                  --check ${CMAKE_CURRENT_SOURCE_DIR}/output-hashes.txt ${CMAKE_BINARY_DIR})
 set_tests_properties(output_hashes PROPERTIES TIMEOUT 900)
+
+# A study on MPI ranks (when the build has MPI and mpirun is installed): the
+# single process's outputs, byte for byte, for 1 and 3 ranks and after a
+# kill and resume at another rank count.
+find_program(MPIRUN_EXECUTABLE mpirun)
+if(TARGET coniectura_mpi AND MPIRUN_EXECUTABLE)
+    add_test(NAME mpi_ranks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_check.sh
+             $<TARGET_FILE:coniectura> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mpi_ranks PROPERTIES TIMEOUT 600 ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()

@@ -322,6 +322,7 @@ TEST_F(Cli, CommandsWithoutImagesNeverLoadOpenImageIo) {
             << "LD_DEBUG gave no report for " << args;
         EXPECT_EQ(r.output.find("libOpenImageIO"), std::string::npos) << args;
         EXPECT_EQ(r.output.find("libconiectura_codec"), std::string::npos) << args;
+        EXPECT_EQ(r.output.find("libmpi"), std::string::npos) << args;  // only under mpirun
     }
     // A command that writes an image loads the module, and OpenImageIO with it.
     Result r = Shell("LD_DEBUG=libs " + std::string(CONIECTURA_BIN) + " render " + rules +

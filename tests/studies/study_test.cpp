@@ -186,6 +186,94 @@ TEST_F(Study, ResumeAfterKillGivesIdenticalOutputs) {
     EXPECT_TRUE(PngStems(Path("whole/thumbnails"), "plan_").empty());
 }
 
+// Every output of `got` but provenance and report (which say when and how
+// the run happened) byte for byte as in `want`; chunk files aside.
+void ExpectSameOutputs(const std::string &want, const std::string &got) {
+    for (const auto &e : fs::recursive_directory_iterator(want)) {
+        if (!e.is_regular_file()) continue;
+        std::string rel = fs::relative(e.path(), want).string();
+        if (rel == "provenance.json" || rel == "report.html" || rel.rfind(".chunks", 0) == 0)
+            continue;
+        std::optional<std::string> other = coniectura::base::ReadFile(got + "/" + rel);
+        ASSERT_TRUE(other) << rel << " is missing in " << got;
+        EXPECT_TRUE(*other == *coniectura::base::ReadFile(e.path().string()))
+            << rel << " differs in " << got;
+    }
+}
+
+// A study spread over shards (job-array tasks) and merged gives what one run
+// gives: with evidence, shards accept at different rates, so the merge both
+// samples chunks no shard made and cuts a shard's whole last chunk at the n-th
+// accepted sample; shards may share one folder or have one each.
+TEST_F(Study, ShardsMergedGiveTheSingleRunsOutputs) {
+    std::string study = Write("shards.toml", "[study]\nname = \"shards\"\nrules = \"" + kRules +
+                                                 "\"\n"
+                                                 "seed = 11\nn = 2500\nchunk = 256\n"
+                                                 "[shapes]\nmass = \"20x12x15\"\n"
+                                                 "[evidence]\nrequire = \"winH < 1.7\"\n"
+                                                 "[render]\nthumbnails = 2\nsize = 16\nspp = 1\n");
+    ASSERT_EQ(Coniectura("study run " + study + " --quiet -o " + Path("single")).code, 0);
+    // Three shards, each in its own folder, merged into a fourth.
+    for (int i = 0; i < 3; ++i) {
+        Result r = Coniectura("study run " + study + " --quiet --shard " + std::to_string(i) +
+                              "/3 -o " + Path("s" + std::to_string(i)));
+        ASSERT_EQ(r.code, 0) << r.output;
+        EXPECT_FALSE(fs::exists(Path("s" + std::to_string(i) + "/samples.csv")));
+        EXPECT_FALSE(fs::exists(Path("s" + std::to_string(i) + "/report.html")));
+    }
+    // Shard 1 of 3 holds chunks 1, 4, 7, … only.
+    EXPECT_TRUE(fs::exists(Path("s1/.chunks/chunk-00000004.json")));
+    EXPECT_FALSE(fs::exists(Path("s1/.chunks/chunk-00000003.json")));
+    // A chunk no shard finished (a task that died, or shards that stopped
+    // short of the study's end) is sampled by the merge.
+    fs::remove(Path("s2/.chunks/chunk-00000005.json"));
+    Result m = Coniectura("study merge " + Path("s0") + " " + Path("s1") + " " + Path("s2") +
+                          " --quiet --json -o " + Path("merged"));
+    ASSERT_EQ(m.code, 0) << m.output;
+    ExpectSameOutputs(Path("single"), Path("merged"));
+    std::string prov = *coniectura::base::ReadFile(Path("merged/provenance.json"));
+    EXPECT_NE(prov.find("\"resumed_chunks\": 11"), std::string::npos)
+        << "expected 11 of 13 chunks resumed (one resampled, one cut short):\n"
+        << prov;
+    // Two shards sharing one folder, merged in place.
+    for (int i = 0; i < 2; ++i) {
+        ASSERT_EQ(Coniectura("study run " + study + " --quiet --shard " + std::to_string(i) +
+                             "/2 -o " + Path("shared"))
+                      .code,
+                  0);
+    }
+    ASSERT_EQ(Coniectura("study merge " + Path("shared") + " --quiet").code, 0);
+    ExpectSameOutputs(Path("single"), Path("shared"));
+}
+
+TEST_F(Study, MergeRefusesFoldersThatAreNotShardsOfOneStudy) {
+    std::string a = Write("a.toml", "[study]\nname = \"a\"\nrules = \"" + kRules +
+                                        "\"\nseed = 1\nn = 20\n[render]\nthumbnails = 0\n");
+    std::string b = Write("b.toml", "[study]\nname = \"b\"\nrules = \"" + kRules +
+                                        "\"\nseed = 2\nn = 20\n[render]\nthumbnails = 0\n");
+    ASSERT_EQ(Coniectura("study run " + a + " --quiet --shard 0/2 -o " + Path("a")).code, 0);
+    ASSERT_EQ(Coniectura("study run " + b + " --quiet --shard 1/2 -o " + Path("b")).code, 0);
+    Result r = Coniectura("study merge " + Path("a") + " " + Path("b") + " -o " + Path("m"));
+    EXPECT_EQ(r.code, 65);
+    EXPECT_NE(r.output.find(Path("b") + " holds shards of other inputs than " + Path("a")),
+              std::string::npos)
+        << r.output;
+    fs::create_directories(Path("empty"));
+    r = Coniectura("study merge " + Path("empty"));
+    EXPECT_EQ(r.code, 65);
+    EXPECT_NE(r.output.find(Path("empty") + " holds no shard"), std::string::npos) << r.output;
+    // A shard into a folder of other inputs is refused before anything is written.
+    r = Coniectura("study run " + b + " --quiet --shard 0/2 -o " + Path("a"));
+    EXPECT_EQ(r.code, 65);
+    EXPECT_NE(r.output.find("holds chunks of different inputs"), std::string::npos) << r.output;
+    for (const char *bad : {"2/2", "-1/2", "1/0", "1", "a/b", "1/2/3"}) {
+        r = Coniectura("study run " + a + " --shard " + bad + " -o " + Path("x"));
+        EXPECT_EQ(r.code, 64) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find("expected I/N with 0 <= I < N"), std::string::npos) << r.output;
+    }
+    EXPECT_FALSE(fs::exists(Path("x")));
+}
+
 // Rules that lay out houses: a floor plan per thumbnail and a plan sheet in
 // the contact sheet's order, plans beside the exported models, the report
 // showing the sheet; the same bytes for 1 and 2 threads and after --resume.
