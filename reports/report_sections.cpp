@@ -389,7 +389,9 @@ std::string GofSection(const ReportInput &in) {
     std::string body =
         "<p class=\"note\">Are the sampled frequencies what the rules declare? One test per "
         "stochastic choice site and per discrete attr with more than one value: Pearson's "
-        "χ² when every expected count is at least 5, the exact multinomial test otherwise. "
+        "χ² when every expected count is at least 5; otherwise the exact multinomial test, "
+        "enumerated when it has at most a million outcomes, else estimated from 100,000 "
+        "seeded Monte Carlo draws (standard error at most .0016). "
         "p-values are corrected across all " +
         std::to_string(m) +
         " tests by Holm (family-wise error rate) and by Benjamini–Hochberg (false discovery "

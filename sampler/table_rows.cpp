@@ -259,7 +259,8 @@ const Schema<GofRow> &GofSchema() {
         Keyword<&R::kind>("kind", "`choice` or `attr`"),
         Text<&R::method>(
             "method",
-            "Pearson chi-squared, or the exact multinomial test when an expected count is below 5"),
+            "Pearson chi-squared when every expected count is at least 5; else the exact "
+            "multinomial test, or its Monte Carlo estimate past 10^6 outcomes"),
         Number<&R::statistic>("statistic", "the test statistic"),
         Number<&R::df>("df", "degrees of freedom"),
         Number<&R::p>("p", "p-value"),

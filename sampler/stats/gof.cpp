@@ -211,8 +211,9 @@ GofResult GoodnessOfFit(const std::vector<int64_t> &observed,
     if (method == GofMethod::Auto) {
         bool smallExpected = false;
         for (double pi : p) smallExpected = smallExpected || static_cast<double>(r.n) * pi < 5.0;
-        method = smallExpected && outcomeCount <= options.maxExactOutcomes ? GofMethod::Exact
-                                                                           : GofMethod::Pearson;
+        method = !smallExpected                             ? GofMethod::Pearson
+                 : outcomeCount <= options.maxExactOutcomes ? GofMethod::Exact
+                                                            : GofMethod::MonteCarlo;
     }
     if (method == GofMethod::Exact && outcomeCount > options.maxExactOutcomes)
         method = GofMethod::MonteCarlo;
@@ -257,6 +258,7 @@ GofResult GoodnessOfFit(const std::vector<int64_t> &observed,
     } else {
         const int64_t draws = std::max<int64_t>(1, options.monteCarloDraws);
         r.pValue = MonteCarloPValue(p, logP, r.n, logThreshold, draws, options.seed);
+        r.pValueError = std::sqrt(r.pValue * (1.0 - r.pValue) / static_cast<double>(draws));
         r.outcomes = static_cast<uint64_t>(draws);
     }
     return r;
@@ -284,7 +286,7 @@ std::string GofResult::ToString() const {
     case GofMethod::MonteCarlo:
         text = "Monte Carlo multinomial test (" + std::to_string(outcomes) +
                " draws), k = " + std::to_string(categories) + ", " + nText + ", " +
-               FormatPValue(pValue);
+               FormatPValue(pValue) + " (standard error " + FormatUnit(pValueError, 4) + ")";
         break;
     }
     if (impossibleCategory) text += " (a category of declared probability 0 was observed)";

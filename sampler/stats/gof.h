@@ -20,8 +20,9 @@
 //               threads or call order); p = (b + 1)/(B + 1) with b the number of draws as or
 //               less probable than the observation (the estimate never returns 0).
 //               Time O(B·k·√N): ~50 ms for N = 10, ~1 s for N = 10⁶ and k = 4.
-//   Auto        Exact when some expected count E_i < 5 and the enumeration fits under the
-//               cap; Pearson otherwise (also when E_i < 5 but enumeration is too large).
+//   Auto        When some expected count E_i < 5 (where the chi-squared approximation is
+//               anti-conservative): Exact when the enumeration fits under the cap, else
+//               MonteCarlo. Pearson when every E_i >= 5.
 //
 // Categories with declared p = 0 and O = 0 are dropped before anything else. A category with
 // p = 0 but O > 0 makes the declared model impossible: p-value 0, statistic +∞,
@@ -49,6 +50,8 @@ struct GofResult {
     double statistic = 0.0;
     double df = 0.0;  // k − 1 after dropping empty impossible categories
     double pValue = 1.0;
+    // MonteCarlo: the estimate's standard error, √(p(1 − p)/B); else 0.
+    double pValueError = 0.0;
     double chiSquare = 0.0;           // Pearson X², whatever the method
     double gStatistic = 0.0;          // G, whatever the method
     int64_t n = 0;                    // total count N

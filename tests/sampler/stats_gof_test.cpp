@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/base/random.h"
 #include "sampler/stats/gof.h"
 
 namespace coniectura::sampler::stats {
@@ -75,8 +76,60 @@ TEST(StatsGof, AutoChoosesExactForSmallExpectedCounts) {
     EXPECT_EQ(Gof({9, 1, 0}, {0.6, 0.2, 0.2}, GofMethod::Auto).methodUsed, GofMethod::Exact);
     EXPECT_EQ(Gof({590, 215, 195}, {0.6, 0.2, 0.2}, GofMethod::Auto).methodUsed,
               GofMethod::Pearson);
-    // Expected counts < 5 but too many outcomes for the cap: Pearson.
-    EXPECT_EQ(Gof({9, 1, 0}, {0.6, 0.2, 0.2}, GofMethod::Auto, 10).methodUsed, GofMethod::Pearson);
+    // Expected counts < 5 but too many outcomes for the cap: Monte Carlo, never Pearson
+    // (whose approximation is anti-conservative there), with its standard error.
+    const GofResult mc = Gof({9, 1, 0}, {0.6, 0.2, 0.2}, GofMethod::Auto, 10);
+    EXPECT_EQ(mc.methodUsed, GofMethod::MonteCarlo);
+    EXPECT_NEAR(mc.pValueError, std::sqrt(mc.pValue * (1 - mc.pValue) / 100000), 1e-15);
+    EXPECT_NE(mc.ToString().find(" (standard error .0012)"), std::string::npos) << mc.ToString();
+}
+
+// Null replicates of the issue's case, six outcomes with five of 1 % at N = 100: the
+// expected counts are 1, and C(105, 5) ≈ 1.2e8 outcomes exceed the exact test's cap.
+// Rejection rates at α over R replicates drawn from the declared probabilities.
+struct NullRates {
+    double at05 = 0, at01 = 0;
+};
+NullRates RejectionRates(GofMethod method, int replicates) {
+    const std::vector<double> p{0.01, 0.01, 0.01, 0.01, 0.01, 0.95};
+    NullRates rates;
+    for (int r = 0; r < replicates; ++r) {
+        base::RandomStream rng(0xCA11B8A7Eull + static_cast<uint64_t>(r));
+        std::vector<int64_t> counts(p.size(), 0);
+        for (int i = 0; i < 100; ++i) {
+            double u = rng.Uniform(), acc = 0;
+            size_t k = 0;
+            while (k + 1 < p.size() && u >= (acc += p[k])) ++k;
+            ++counts[k];
+        }
+        GofOptions options;
+        options.method = method;
+        options.monteCarloDraws = 999;  // any B gives a valid p = (b + 1)/(B + 1)
+        options.seed = 0x5EED0000ull + static_cast<uint64_t>(r);
+        const GofResult g = GoodnessOfFit(counts, p, options);
+        rates.at05 += g.pValue <= 0.05;
+        rates.at01 += g.pValue <= 0.01;
+    }
+    rates.at05 /= replicates;
+    rates.at01 /= replicates;
+    return rates;
+}
+
+TEST(StatsGof, AutoIsCalibratedWhereExpectedCountsAreSmall) {
+    // 2,000 replicates: a calibrated (or, being discrete, conservative) test rejects at most
+    // α plus 2.58 binomial standard errors: .05 + .0126 and .01 + .0057.
+    const int R = 2000;
+    const NullRates autoRates = RejectionRates(GofMethod::Auto, R);
+    EXPECT_LE(autoRates.at05, 0.05 + 2.58 * std::sqrt(0.05 * 0.95 / R));
+    EXPECT_LE(autoRates.at01, 0.01 + 2.58 * std::sqrt(0.01 * 0.99 / R));
+    // The test has power to see the fault it guards against: Pearson on the same replicates
+    // rejects far more often than α (the issue measured 7.8 % at .05).
+    const NullRates pearson = RejectionRates(GofMethod::Pearson, R);
+    RecordProperty("auto_at_05", std::to_string(autoRates.at05));
+    RecordProperty("auto_at_01", std::to_string(autoRates.at01));
+    RecordProperty("pearson_at_05", std::to_string(pearson.at05));
+    RecordProperty("pearson_at_01", std::to_string(pearson.at01));
+    EXPECT_GT(pearson.at05, 0.05 + 2.58 * std::sqrt(0.05 * 0.95 / R));
 }
 
 TEST(StatsGof, ExactFallsBackToMonteCarlo) {
