@@ -22,7 +22,28 @@ ContingencyResult Fail(std::string error) {
     return r;
 }
 
+// log C(n, k).
+double LogChoose(int64_t n, int64_t k) {
+    return std::lgamma(double(n) + 1) - std::lgamma(double(k) + 1) - std::lgamma(double(n - k) + 1);
+}
+
 }  // namespace
+
+double FisherExact2x2(int64_t a, int64_t b, int64_t c, int64_t d) {
+    const int64_t row1 = a + b, col1 = a + c, n = a + b + c + d;
+    const int64_t lo = std::max<int64_t>(0, row1 + col1 - n), hi = std::min(row1, col1);
+    // P(x) of the table whose top-left cell is x, given the margins (hypergeometric).
+    auto logP = [&](int64_t x) {
+        return LogChoose(col1, x) + LogChoose(n - col1, row1 - x) - LogChoose(n, row1);
+    };
+    const double threshold = logP(a) + std::log1p(1e-7);
+    double p = 0.0;
+    for (int64_t x = lo; x <= hi; ++x) {
+        const double l = logP(x);
+        if (l <= threshold) p += std::exp(l);
+    }
+    return std::min(1.0, p);
+}
 
 ContingencyResult ContingencyTest(const std::vector<std::vector<int64_t>> &table,
                                   const ContingencyOptions &options) {
@@ -98,11 +119,24 @@ ContingencyResult ContingencyTest(const std::vector<std::vector<int64_t>> &table
     r.gPValue = ChiSquaredSf(r.gStatistic, r.df);
     const double smaller = static_cast<double>(std::min(r.rows, r.cols) - 1);
     r.cramersV = std::sqrt(chiSquare / (n * smaller));
+    bool small = false;
+    for (const auto &row : r.expected)
+        for (double e : row) small = small || e < 5.0;
+    if (options.exactWhenSmall && small && r.rows == 2 && r.cols == 2) {
+        auto at = [&](size_t i, size_t j) { return table[keepRows[i]][keepCols[j]]; };
+        r.fisherApplied = true;
+        r.method = "Fisher's exact test";
+        r.pValue = FisherExact2x2(at(0, 0), at(0, 1), at(1, 0), at(1, 1));
+    }
     return r;
 }
 
 std::string ContingencyResult::ToString() const {
     if (!Ok()) return method + ": invalid (" + error + ")";
+    if (fisherApplied) {
+        return "Fisher's exact test, N = " + std::to_string(n) + ", " + FormatPValue(pValue) +
+               ", V = " + FormatUnit(cramersV);
+    }
     std::string text = "χ²(" + FormatStatistic(df, 0) + ", N = " + std::to_string(n) +
                        ") = " + FormatStatistic(statistic) + ", " + FormatPValue(pValue);
     if (!std::isnan(cramersV)) text += ", V = " + FormatUnit(cramersV);

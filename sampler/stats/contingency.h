@@ -16,7 +16,15 @@ namespace coniectura::sampler::stats {
 
 struct ContingencyOptions {
     bool yates = true;  // continuity correction when df = 1, as scipy's default
+    // A 2×2 table with an expected count below 5 is tested by Fisher's exact test
+    // (pValue, method), where the chi-squared approximation is unreliable.
+    bool exactWhenSmall = true;
 };
+
+// Fisher's exact test of the 2×2 table [[a, b], [c, d]], two-sided as
+// scipy.stats.fisher_exact: the probability, given the margins, of every table
+// no more probable than the observed one (within a relative 1e-7, for ties).
+double FisherExact2x2(int64_t a, int64_t b, int64_t c, int64_t d);
 
 struct ContingencyResult {
     std::string method;      // "Pearson chi-squared test of independence[, Yates-corrected]"
@@ -30,6 +38,7 @@ struct ContingencyResult {
     // Cramér's V = √(X²_uncorrected / (N·min(r−1, c−1))) in [0, 1]; NaN when df = 0.
     double cramersV = 0.0;
     bool yatesApplied = false;
+    bool fisherApplied = false;  // pValue is Fisher's exact (statistic stays X²)
     int64_t n = 0;
     int rows = 0;                               // after dropping all-zero rows
     int cols = 0;                               // after dropping all-zero columns
@@ -37,7 +46,8 @@ struct ContingencyResult {
     std::string error;                          // empty on success; then pValue is NaN
 
     bool Ok() const { return error.empty(); }
-    // "χ²(2, N = 2000) = 2.22, p = .33, V = .03"; "…, Yates-corrected" when applied.
+    // "χ²(2, N = 2000) = 2.22, p = .33, V = .03"; "…, Yates-corrected" when applied;
+    // "Fisher's exact test, N = 10, p = .008, V = 1.00" when that decided.
     std::string ToString() const;
 };
 

@@ -56,11 +56,31 @@ TEST(StatsContingency, YatesNeverOvershoots) {
     // Hand-derived: in [[2, 3], [3, 5]] every |O − E| = 1/13 < 0.5, so scipy's correction
     // moves each count exactly onto its expectation: X² = 0, p = 1 (the textbook shortcut
     // would give 0.2458).
-    const ContingencyResult r = ContingencyTest({{2, 3}, {3, 5}});
+    const ContingencyResult r = ContingencyTest({{2, 3}, {3, 5}}, {.exactWhenSmall = false});
     EXPECT_TRUE(r.yatesApplied);
     EXPECT_NEAR(r.statistic, 0.0, 1e-15);
     EXPECT_NEAR(r.pValue, 1.0, 1e-12);
     EXPECT_NEAR(r.gStatistic, 0.0, 1e-12);
+}
+
+TEST(StatsContingency, FisherExactWhereExpectedCountsAreSmall) {
+    // Hand-derived from the hypergeometric: [[5, 0], [0, 5]] has the two extreme tables of
+    // probability 1/252 each, p = 2/252 (Yates' χ² gives .0114); [[3, 1], [1, 3]] (the
+    // tea-tasting table) p = 34/70; scipy.stats.fisher_exact's documented [[1, 9], [11, 3]]
+    // p = 0.0027594561852200836.
+    EXPECT_NEAR(FisherExact2x2(5, 0, 0, 5), 2.0 / 252.0, 1e-15);
+    EXPECT_NEAR(FisherExact2x2(3, 1, 1, 3), 34.0 / 70.0, 1e-14);
+    EXPECT_NEAR(FisherExact2x2(1, 9, 11, 3), 0.0027594561852200836, 1e-14);
+    EXPECT_NEAR(FisherExact2x2(2, 3, 3, 5), 1.0, 1e-14);  // the most probable table
+    const ContingencyResult r = ContingencyTest({{5, 0}, {0, 5}});
+    EXPECT_TRUE(r.fisherApplied);
+    EXPECT_EQ(r.method, "Fisher's exact test");
+    EXPECT_NEAR(r.pValue, 2.0 / 252.0, 1e-15);
+    EXPECT_EQ(r.ToString(), "Fisher's exact test, N = 10, p = .008, V = 1.00");
+    // Every expected count at least 5: the chi-squared test, as before.
+    EXPECT_FALSE(ContingencyTest({{590, 410}, {560, 440}}).fisherApplied);
+    // Larger tables keep the chi-squared test.
+    EXPECT_FALSE(ContingencyTest({{5, 0, 1}, {0, 5, 1}}).fisherApplied);
 }
 
 TEST(StatsContingency, GStatistic) {
