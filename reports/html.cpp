@@ -70,6 +70,7 @@ std::string Number(double x, int significant) {
 }
 
 std::string PCell(double p) {
+    if (std::isnan(p)) return "n/a";  // no test (a subject not compared)
     std::string s = sampler::stats::FormatPValue(p);
     if (s.rfind("p = ", 0) == 0) return s.substr(4);
     if (s.rfind("p ", 0) == 0) return s.substr(2);

@@ -461,7 +461,9 @@ std::string ComparisonSection(const ReportInput &in) {
                 NumTd(static_cast<double>(r.nA), std::to_string(r.nA)) +
                 NumTd(static_cast<double>(r.nB), std::to_string(r.nB)) + PTd(r.p) + PTd(r.pHolm) +
                 PTd(r.pBh) + "<td>" + (flag ? "<span class=\"badge flag\">differs</span> " : "") +
-                Escape(r.text) + " (" + Escape(CorrectedText(r.pHolm, r.pBh)) + ")</td></tr>\n";
+                Escape(r.text) +
+                (std::isnan(r.p) ? "" : " (" + Escape(CorrectedText(r.pHolm, r.pBh)) + ")") +
+                "</td></tr>\n";
     }
     body += "</tbody></table></div>";
     return Section("comparison", "Comparison with " + b, body);

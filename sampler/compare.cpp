@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -105,18 +106,57 @@ void AddPresenceTests(const std::vector<Row> &A, const std::vector<Row> &B, Key 
     }
 }
 
+int64_t Total(const std::map<std::string, int64_t> &counts) {
+    int64_t n = 0;
+    for (const auto &[k, v] : counts) n += v;
+    return n;
+}
+
+// Sites and attrs: category counts, 2 x categories. A subject one study never
+// observed (a site its rules do not have or its samples never visited) has
+// nothing to be compared with: reported as such, outside the tests' family.
 void AddCountTests(Counts &a, Counts &b, SubjectKind kind, std::vector<ComparisonRow> &out) {
     std::set<std::string> subjects;
     for (const auto &[k, v] : a) subjects.insert(k);
     for (const auto &[k, v] : b) subjects.insert(k);
-    for (const std::string &s : subjects) AddTableTest(s, kind, a[s], b[s], out);
+    for (const std::string &s : subjects) {
+        int64_t nA = Total(a[s]), nB = Total(b[s]);
+        if (nA > 0 && nB > 0) {
+            AddTableTest(s, kind, a[s], b[s], out);
+            continue;
+        }
+        ComparisonRow row;
+        row.subject = s;
+        row.kind = kind;
+        row.nA = nA;
+        row.nB = nB;
+        row.test = "not compared";
+        row.statistic = row.df = row.effect = NAN;
+        row.p = row.pHolm = row.pBh = NAN;
+        row.text = std::string("observed in study ") + (nA > 0 ? "A" : "B") + " only";
+        out.push_back(std::move(row));
+    }
+}
+
+// A choice branch as a category: its index (zero-padded, so categories sort
+// in branch order), never its label, which two branches may share ("25%").
+std::string BranchKey(int64_t branch) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "%08lld", static_cast<long long>(branch));
+    return buf;
 }
 
 // Continuous attrs: the two-sample KS test on the accepted samples' values.
-bool AddKsTests(const Folder &A, const Folder &B, const std::set<std::string> &continuous,
+bool AddKsTests(const Folder &A, const Folder &B,
+                const std::set<std::pair<std::string, std::string>> &continuous,
                 std::vector<ComparisonRow> &out, std::string &error) {
-    for (const std::string &attr : continuous) {
+    for (const auto &[shape, name] : continuous) {
         std::vector<double> va, vb;
+        // samples.csv names an attr "shape.attr" when there are several initial shapes.
+        std::string attr = name;
+        for (const SampleTable *t : {&A.samples, &B.samples}) {
+            if (t->ColumnIndex(shape + "." + name) >= 0) attr = shape + "." + name;
+        }
         for (auto [t, v] : {std::pair{&A.samples, &va}, std::pair{&B.samples, &vb}}) {
             int c = t->ColumnIndex(attr);
             if (c < 0) continue;
@@ -174,29 +214,41 @@ std::vector<ComparisonRow> CompareStudies(const std::string &dirA, const std::st
         for (const ChoiceRow &r : f->choices) {
             std::string site = r.file + ":" + std::to_string(r.line) + ":" + std::to_string(r.col) +
                                " (" + r.owner + ")";
-            (*counts)[site][r.label] += r.count;
+            (*counts)[site][BranchKey(r.branch)] += r.count;
         }
     }
     AddCountTests(choicesA, choicesB, SubjectKind::Choice, out);
     // Discrete attrs: value counts; continuous attrs: KS on the sampled values.
     Counts attrsA, attrsB;
-    std::set<std::string> continuous;
+    std::set<std::pair<std::string, std::string>> continuous;  // (shape, attr)
     for (auto [f, counts] : {std::pair{&A, &attrsA}, std::pair{&B, &attrsB}}) {
         for (const AttrRow &r : f->attrs) {
             if (r.continuous)
-                continuous.insert(r.attr);
+                continuous.insert({r.shape, r.attr});
             else
                 (*counts)[r.shape + "." + r.attr][r.value] += r.count;
         }
     }
     AddCountTests(attrsA, attrsB, SubjectKind::Attr, out);
     if (!AddKsTests(A, B, continuous, out, error)) return {};
+    // The family: every row with a test (subjects not compared stay outside it).
     std::vector<double> ps;
-    for (const ComparisonRow &r : out) ps.push_back(r.p);
+    std::vector<size_t> tested;
+    for (size_t i = 0; i < out.size(); ++i) {
+        if (std::isnan(out[i].p)) continue;
+        ps.push_back(out[i].p);
+        tested.push_back(i);
+    }
     std::vector<double> holm = stats::HolmAdjust(ps), bh = stats::BenjaminiHochbergAdjust(ps);
-    for (size_t i = 0; i < out.size(); ++i) out[i].pHolm = holm[i], out[i].pBh = bh[i];
+    for (size_t k = 0; k < tested.size(); ++k) {
+        out[tested[k]].pHolm = holm[k];
+        out[tested[k]].pBh = bh[k];
+    }
+    // By p (subjects not compared last), then by subject.
     std::stable_sort(out.begin(), out.end(), [](const ComparisonRow &a, const ComparisonRow &b) {
-        return a.p != b.p ? a.p < b.p : a.subject < b.subject;
+        bool na = std::isnan(a.p), nb = std::isnan(b.p);
+        if (na != nb) return nb;
+        return !na && a.p != b.p ? a.p < b.p : a.subject < b.subject;
     });
     return out;
 }

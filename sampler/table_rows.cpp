@@ -290,13 +290,15 @@ const Schema<ComparisonRow> &ComparisonSchema() {
             "subject", "the element key, label, `file:line:col (owner)` of a choice site, or attr"),
         Keyword<&R::kind>("kind", "`element`, `label`, `choice` or `attr`"),
         Text<&R::test>("test",
-                       "a contingency-table test (two-sample Kolmogorov–Smirnov for continuous "
-                       "attrs; `no variation` when constant in both)"),
+                       "a contingency-table test, Fisher's exact for a 2 x 2 table with an "
+                       "expected count below 5 (two-sample Kolmogorov–Smirnov for continuous "
+                       "attrs; `no variation` when constant in both; `not compared`, with NaN "
+                       "statistics, for a site or attr only one study observed)"),
         Number<&R::statistic>("statistic", "the test statistic"),
         Number<&R::df>("df", "degrees of freedom"),
         Number<&R::p>("p", "p-value"),
-        Number<&R::pHolm>("p_holm", "p-value, Holm-corrected across all rows"),
-        Number<&R::pBh>("p_bh", "p-value, Benjamini-Hochberg-corrected across all rows"),
+        Number<&R::pHolm>("p_holm", "p-value, Holm-corrected across all compared rows"),
+        Number<&R::pBh>("p_bh", "p-value, Benjamini-Hochberg-corrected across all compared rows"),
         Number<&R::effect>("effect", "Cramér's V, or the KS distance D"),
         Integer<&R::nA>("n_a", "observations in study A"),
         Integer<&R::nB>("n_b", "observations in study B"),

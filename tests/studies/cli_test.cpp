@@ -267,6 +267,31 @@ TEST_F(Cli, StatsCompareFindsAChangedDistribution) {
     EXPECT_EQ(Coniectura("stats compare " + Path("a") + " " + Path("nope")).code, 65);
 }
 
+// Choice branches are compared by index (three "25%" branches stay three
+// categories), and a site only one study's samples have is reported as such,
+// outside the family of tests.
+TEST_F(Cli, StatsCompareKeysBranchesByIndex) {
+    std::string rules = Path("r.cga");
+    Write("r.cga", "@StartRule\nLot --> 25%: X. 25%: Y. 25%: Z. else: W.\n");
+    ASSERT_EQ(Coniectura("sample " + rules + " --n 2000 --quiet -o " + Path("a")).code, 0);
+    // The same site (same file, line and column) with other probabilities, and a second site.
+    Write("r.cga", "@StartRule\nLot --> 10%: X. 70%: Y. 10%: Z. else: V\nV --> 50%: P. else: Q.\n");
+    ASSERT_EQ(Coniectura("sample " + rules + " --n 2000 --quiet -o " + Path("b")).code, 0);
+    Result r = Coniectura("stats compare " + Path("a") + " " + Path("b") + " -o " + Path("c.csv"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::string csv = *coniectura::base::ReadFile(Path("c.csv"));
+    std::string site = rules + ":2:9 (Lot),choice,";
+    size_t at = csv.find(site);
+    ASSERT_NE(at, std::string::npos) << csv;
+    std::string row = csv.substr(at, csv.find('\n', at) - at);
+    // Four branches: df = 3, and the shift from .25 to .70 is unmistakable.
+    EXPECT_NE(row.find(",3,"), std::string::npos) << row;
+    EXPECT_NE(row.find("p < .001"), std::string::npos) << row;
+    std::string second = rules + ":3:7 (V),choice,not compared,NaN,NaN,NaN,NaN,NaN,NaN,0,";
+    EXPECT_NE(csv.find(second), std::string::npos) << csv;
+    EXPECT_NE(csv.find("observed in study B only"), std::string::npos) << csv;
+}
+
 TEST_F(Cli, FmtRoundTripsTheShippedRules) {
     for (const char *f :
          {"rules/paper/listing2.cga", "rules/paper/listing3.cga", "rules/bench/dense_facade.cga"}) {
