@@ -292,6 +292,27 @@ TEST_F(Cli, StatsCompareKeysBranchesByIndex) {
     EXPECT_NE(csv.find("observed in study B only"), std::string::npos) << csv;
 }
 
+// With several initial shapes, samples.csv names a continuous attr "shape.attr":
+// compare finds it there and tests it per shape.
+TEST_F(Cli, StatsCompareTestsContinuousAttrsPerShape) {
+    std::string rules = Write("k.cga", "attr u = rand(0, 1)\n@StartRule\nLot --> X.\n");
+    std::string feet = Write("k.geojson",
+                             R"({"type": "FeatureCollection", "features": [
+{"type": "Feature", "properties": {"name": "A"}, "geometry": {"type": "Polygon",
+ "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]}},
+{"type": "Feature", "properties": {"name": "B"}, "geometry": {"type": "Polygon",
+ "coordinates": [[[20, 0], [30, 0], [30, 10], [20, 10], [20, 0]]]}}]})");
+    std::string common = "sample " + rules + " --footprints " + feet + " --n 400 --quiet ";
+    ASSERT_EQ(Coniectura(common + "-o " + Path("a")).code, 0);
+    ASSERT_EQ(Coniectura(common + "--set 'u=rand(0.5, 1)' -o " + Path("b")).code, 0);
+    Result r = Coniectura("stats compare " + Path("a") + " " + Path("b") + " -o " + Path("c.csv"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::string csv = *coniectura::base::ReadFile(Path("c.csv"));
+    for (const char *row : {"\nA.u,attr,\"two-sample Kolmogorov-Smirnov",
+                            "\nB.u,attr,\"two-sample Kolmogorov-Smirnov"})
+        EXPECT_NE(csv.find(row), std::string::npos) << csv;
+}
+
 TEST_F(Cli, FmtRoundTripsTheShippedRules) {
     for (const char *f :
          {"rules/paper/listing2.cga", "rules/paper/listing3.cga", "rules/bench/dense_facade.cga"}) {
