@@ -104,6 +104,9 @@ bool SegmentsMeet(const dvec2 &p1, const dvec2 &p2, const dvec2 &q1, const dvec2
 
 // The loop idx (distinct, not all collinear) is simple: no two edges meet except neighbours
 // at their shared vertex, and neighbours do not fold back onto each other.
+// Edges are compared only when their bounding boxes, grown by eps, overlap:
+// sorted by their smallest x and swept, so a long ring of short edges (10,000
+// collinear vertices along a street front) costs O(m log m), not O(m²).
 bool IsSimpleLoop(const std::vector<dvec2> &poly, const std::vector<uint32_t> &idx, double eps) {
     const size_t m = idx.size();
     auto at = [&](size_t i) -> const dvec2 & { return poly[idx[i % m]]; };
@@ -111,8 +114,25 @@ bool IsSimpleLoop(const std::vector<dvec2> &poly, const std::vector<uint32_t> &i
         // Neighbouring edges (i−1, i) and (i, i+1) fold back when they overlap along a ray.
         const dvec2 &a = at(i + m - 1), &v = at(i), &b = at(i + 1);
         if (SegmentDistance(b, v, a) <= eps || SegmentDistance(a, v, b) <= eps) return false;
-        for (size_t j = i + 2; j < m; ++j) {
-            if (i == 0 && j == m - 1) continue;  // neighbours across the wrap
+    }
+    struct Box {
+        dvec2 lo, hi;
+        size_t edge;
+    };
+    std::vector<Box> boxes(m);
+    for (size_t i = 0; i < m; ++i) {
+        boxes[i] = {glm::min(at(i), at(i + 1)) - eps, glm::max(at(i), at(i + 1)) + eps, i};
+    }
+    std::sort(boxes.begin(), boxes.end(), [](const Box &x, const Box &y) {
+        return x.lo.x != y.lo.x ? x.lo.x < y.lo.x : x.edge < y.edge;
+    });
+    for (size_t s = 0; s < m; ++s) {
+        const Box &p = boxes[s];
+        for (size_t t = s + 1; t < m && boxes[t].lo.x <= p.hi.x; ++t) {
+            const Box &q = boxes[t];
+            if (q.lo.y > p.hi.y || q.hi.y < p.lo.y) continue;
+            size_t i = std::min(p.edge, q.edge), j = std::max(p.edge, q.edge);
+            if (j == i + 1 || (i == 0 && j == m - 1)) continue;  // neighbours
             if (SegmentsMeet(at(i), at(i + 1), at(j), at(j + 1), eps)) return false;
         }
     }

@@ -205,6 +205,25 @@ TEST(Polygon, SimpleShapesAreValid) {
     EXPECT_EQ(CheckSimplePolygon2D({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}), PolygonStatus::Ok);
 }
 
+// Long rings of short edges (a street front of 10,000 collinear vertices) are
+// checked edge against nearby edge only, and still see crossings between edges
+// far apart in the ring: a last edge that dips through the first run.
+TEST(Polygon, LongRingsAreCheckedAgainstNearbyEdges) {
+    std::vector<dvec2> ring;
+    for (int i = 0; i <= 10000; ++i) ring.push_back({i * 0.001, 0.0});
+    ring.push_back({10, 5});
+    ring.push_back({0, 5});
+    EXPECT_EQ(CheckSimplePolygon2D(ring), PolygonStatus::Ok);
+    std::vector<Triangle> tris;
+    EXPECT_EQ(Triangulate2D(ring, tris), PolygonStatus::Ok);
+    EXPECT_EQ(tris.size(), ring.size() - 2);
+    // Closing through (5, -1): the last edge crosses the collinear run near its middle.
+    ring.back() = {5, 5};
+    ring.push_back({5, -1});
+    ring.push_back({0, 1});
+    EXPECT_EQ(CheckSimplePolygon2D(ring), PolygonStatus::SelfIntersecting);
+}
+
 TEST(Polygon, InvalidShapesAreReported) {
     EXPECT_EQ(CheckSimplePolygon2D({{0, 0}, {1, 0}}), PolygonStatus::TooFewVertices);
     EXPECT_EQ(CheckSimplePolygon2D({{0, 0}, {1, 0}, {1, 0}, {0, 0}}),
