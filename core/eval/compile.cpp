@@ -1,6 +1,9 @@
 #include "core/eval/compile.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -14,51 +17,18 @@
 
 namespace coniectura::eval {
 
+namespace fs = std::filesystem;
+
 namespace compile_detail {
 
 // ---------------------------------------------------------------------------
 // Units and declarations
 
-int32_t Compiler::LoadUnit(const lang::Module &module, const std::string &prefix, int depth) {
-    int32_t id = static_cast<int32_t>(units_.size());
-    Unit unit;
-    unit.module = &module;
-    unit.prefix = prefix;
-    unit.dir = fs::path(module.path).parent_path();
-    units_.push_back(std::move(unit));
-    for (const lang::Decl &d : module.decls) {
-        if (d.kind != lang::Decl::Kind::Import) continue;
-        if (units_[id].imports.count(d.name)) {
-            sink_.Error(d.loc, "import alias '" + d.name + "' is already used in this file");
-            continue;
-        }
-        fs::path path = units_[id].dir / d.text;
-        std::string key = fs::weakly_canonical(path).string();
-        if (depth > 16 || loading_.count(key)) {
-            sink_.Error(d.loc, "import of '" + d.text + "' forms a cycle");
-            continue;
-        }
-        std::optional<std::string> text = base::ReadFile(path.string());
-        if (!text) {
-            sink_.Error(d.loc, "cannot read imported file '" + path.string() + "'");
-            continue;
-        }
-        program_.sourceHash = base::HashCombine(program_.sourceHash, base::HashString(*text));
-        std::optional<lang::Module> parsed = lang::Parse(*text, path.string(), sink_);
-        if (!parsed) continue;
-        imported_.push_back(std::make_unique<lang::Module>(std::move(*parsed)));
-        loading_.insert(key);
-        int32_t child = LoadUnit(*imported_.back(), units_[id].prefix + d.name + ".", depth + 1);
-        loading_.erase(key);
-        units_[id].imports[d.name] = child;
-    }
-    return id;
-}
-
 void Compiler::Declare(int32_t u) {
     Unit &unit = units_[u];
     std::set<std::string> seen;
-    for (const lang::Decl &d : unit.module->decls) {
+    for (const lang::Decl *dp : unit.decls) {
+        const lang::Decl &d = *dp;
         switch (d.kind) {
         case lang::Decl::Kind::Attr:
         case lang::Decl::Kind::Const: {
@@ -70,9 +40,11 @@ void Compiler::Declare(int32_t u) {
             a.name = unit.prefix + d.name;
             a.loc = d.loc;
             a.isConst = d.kind == lang::Decl::Kind::Const;
+            a.annotations = Annotations(d.annotations);
             int32_t slot = static_cast<int32_t>(program_.attrs.size());
             program_.attrs.push_back(std::move(a));
-            program_.attrByName[unit.prefix + d.name] = slot;
+            // An unprefixed import's attr never takes the importer's name.
+            program_.attrByName.emplace(unit.prefix + d.name, slot);
             unit.attrs[d.name] = slot;
             break;
         }
@@ -96,39 +68,54 @@ void Compiler::Declare(int32_t u) {
             program_.functions.push_back(std::move(f));
             break;
         }
-        case lang::Decl::Kind::Rule: {
-            if (FindOp(d.name)) {
-                sink_.Error(d.loc, "'" + d.name + "' is an operation and cannot name a rule");
-                break;
-            }
-            std::string sig = d.name + "/" + std::to_string(d.params.size());
-            if (!seen.insert(sig).second) {
-                sink_.Error(d.loc, "rule '" + d.name + "' with " + std::to_string(d.params.size()) +
-                                       " parameters is declared twice");
-                break;
-            }
-            CRule r;
-            r.name = unit.prefix + d.name;
-            r.symbol = Symbol(d.name);
-            r.arity = static_cast<int32_t>(d.params.size());
-            r.loc = d.loc;
-            int32_t id = static_cast<int32_t>(program_.rules.size());
-            unit.rules.emplace(d.name, id);
-            program_.rulesByName.emplace(r.name, id);
-            program_.rules.push_back(std::move(r));
-            if (u == 0) {
-                for (const lang::Annotation &an : d.annotations) {
-                    if (an.name == "StartRule" || an.name == "startRule" ||
-                        an.name == "startrule") {
-                        program_.startRule = d.name;
-                    }
-                }
-                if (program_.startRule.empty() && firstRule_.empty()) firstRule_ = d.name;
-            }
-            break;
-        }
+        case lang::Decl::Kind::Rule: DeclareRule(u, d, seen); break;
         default: break;
         }
+    }
+}
+
+// A rule of unit u; `imp.Rule` defines (or redefines) the rule Rule of the
+// import imp, which that file's own Rule then gives way to (CGA's reference:
+// import). `seen`: the signatures declared in u so far.
+void Compiler::DeclareRule(int32_t u, const lang::Decl &d, std::set<std::string> &seen) {
+    std::string name;
+    std::optional<int32_t> target = QualifiedTarget(d, u, name);
+    if (!target) return;
+    if (FindOp(name) && *target == u) {
+        sink_.Error(d.loc, "'" + d.name + "' is an operation and cannot name a rule");
+        return;
+    }
+    std::string sig = d.name + "/" + std::to_string(d.params.size());
+    std::string key = std::to_string(*target) + ":" + name + "/" + std::to_string(d.params.size());
+    if (!seen.insert(sig).second) {
+        sink_.Error(d.loc, "rule '" + d.name + "' with " + std::to_string(d.params.size()) +
+                               " parameters is declared twice");
+        return;
+    }
+    if (*target == u && redefined_.count(key)) return;  // the importer's redefinition counts
+    Unit &unit = units_[*target];
+    CRule r;
+    r.name = unit.prefix + name;
+    r.symbol = Symbol(name);
+    r.arity = static_cast<int32_t>(d.params.size());
+    r.loc = d.loc;
+    r.annotations = Annotations(d.annotations);
+    int32_t id = static_cast<int32_t>(program_.rules.size());
+    unit.rules.emplace(name, id);
+    program_.rulesByName.emplace(r.name, id);
+    program_.rules.push_back(std::move(r));
+    if (*target != u) {
+        redefined_.insert(key);
+        qualifiedRules_[&d] = id;
+        return;
+    }
+    if (u == 0) {
+        for (const lang::Annotation &an : d.annotations) {
+            if (an.name == "StartRule" || an.name == "startRule" || an.name == "startrule") {
+                program_.startRule = d.name;
+            }
+        }
+        if (program_.startRule.empty() && firstRule_.empty()) firstRule_ = d.name;
     }
 }
 
@@ -136,7 +123,8 @@ void Compiler::CompileBodies(int32_t u) {
     const Unit &unit = units_[u];
     // Imported attrs of the same name as one of the importer's take the
     // importer's value (CGA's attr propagation) unless the import overrides them.
-    for (const lang::Decl &d : unit.module->decls) {
+    for (const lang::Decl *dp : unit.decls) {
+        const lang::Decl &d = *dp;
         int32_t slot = -1;
         switch (d.kind) {
         case lang::Decl::Kind::Attr:
@@ -164,6 +152,13 @@ void Compiler::CompileBodies(int32_t u) {
             break;
         }
         case lang::Decl::Kind::Rule: {
+            if (auto q = qualifiedRules_.find(&d); q != qualifiedRules_.end()) {
+                Scope scope;
+                scope.params = &d.params;
+                scope.owner = program_.rules[q->second].name;
+                CompileSuccessor(*d.body, u, scope, program_.rules[q->second].body);
+                break;
+            }
             auto range = unit.rules.equal_range(d.name);
             for (auto it = range.first; it != range.second; ++it) {
                 if (program_.rules[it->second].loc != d.loc) continue;
@@ -177,15 +172,18 @@ void Compiler::CompileBodies(int32_t u) {
             break;
         }
         case lang::Decl::Kind::Import: {
-            auto imp = unit.imports.find(d.name);
+            auto imp = unit.imports.find(d.name.empty() ? "\"" + d.text + "\"" : d.name);
             if (imp == unit.imports.end()) break;
             Unit &child = units_[imp->second];
             for (const lang::ImportOverride &o : d.overrides) {
                 auto it = child.attrs.find(o.name);
                 if (it == child.attrs.end()) {
-                    sink_.Error(o.loc, "'" + d.name + "' has no attr '" + o.name + "' to override");
+                    sink_.Error(o.loc, "'" + (d.name.empty() ? d.text : d.name) +
+                                           "' has no attr '" + o.name + "' to " +
+                                           (o.value ? "override" : "protect"));
                     continue;
                 }
+                if (!o.value) continue;  // protected: keeps its own value
                 Scope scope;
                 scope.owner = program_.attrs[it->second].name;
                 program_.attrs[it->second].init = CompileExpr(*o.value, u, scope);
@@ -305,6 +303,11 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
                         "a relative size ('x) is only allowed as an argument of t(), s() "
                         "or a split size");
             break;
+        case lang::UnaryOp::Floating:
+            sink_.Error(e.loc,
+                        "a floating size (~x) is only allowed as a split size here; as an "
+                        "operation argument it is not supported yet (CGA reference: tileUV)");
+            break;
         }
         return out;
     case Expr::Kind::Binary: {
@@ -371,7 +374,8 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
         }
     }
     const Unit &unit = units_[u];
-    if (auto it = unit.attrs.find(name); it != unit.attrs.end()) {
+    const Unit &holder = Holder(unit, &Unit::attrs, name);
+    if (auto it = holder.attrs.find(name); it != holder.attrs.end()) {
         out.op = program_.attrs[it->second].isConst ? ExprOp::Const : ExprOp::Attr;
         out.index = it->second;
         return out;
@@ -392,7 +396,7 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
         }
     }
     // Zero-argument functions may drop their parentheses (`rand`).
-    if (FindBuiltin(name) || unit.functions.count(name)) {
+    if (FindBuiltin(name) || Holder(unit, &Unit::functions, name).functions.count(name)) {
         Expr call;
         call.kind = Expr::Kind::Call;
         call.loc = e.loc;
@@ -423,6 +427,7 @@ CExpr Compiler::CompileCall(const Expr &e, int32_t u, const Scope &scope) {
             name = name.substr(dot + 1);
         }
     }
+    if (target == &unit) target = &Holder(unit, &Unit::functions, name);
     auto range = target->functions.equal_range(name);
     bool anyArity = false;
     for (auto it = range.first; it != range.second; ++it) {
@@ -520,9 +525,22 @@ void Compiler::CompileItem(const SuccessorItem &item, int32_t u, const Scope &sc
             name = name.substr(dot + 1);
         }
     }
-    if (target == &units_[u] && !target->rules.count(name)) {
+    if (target == &units_[u]) target = &Holder(units_[u], &Unit::rules, name);
+    // `r.` and `s.` are leaves named like operations, not calls of them.
+    bool leafSymbol = item.leafMark && !item.hasParens;
+    if (target == &units_[u] && !target->rules.count(name) && !leafSymbol) {
         if (const OpSignature *sig = FindOp(name)) {
             CompileOp(item, *sig, u, scope, out);
+            return;
+        }
+        if (IsUnsupportedOp(name)) {
+            // One error per use: its arguments and block are not looked at.
+            out.kind = CItem::Kind::Leaf;
+            out.name = Symbol(name);
+            sink_.Error(item.loc, "operation '" + name +
+                                      "' is not supported yet (CGA reference: " + name +
+                                      " operation); 'coniectura check --syntax' checks "
+                                      "syntax only");
             return;
         }
     }
@@ -557,10 +575,6 @@ void Compiler::CompileItem(const SuccessorItem &item, int32_t u, const Scope &sc
     if (anyArity) {
         sink_.Error(item.loc,
                     "no rule '" + item.name + "' takes " + std::to_string(arity) + " parameters");
-    } else if (IsUnsupportedOp(name)) {
-        sink_.Error(item.loc, "operation '" + name +
-                                  "' is not supported by the evaluator yet; "
-                                  "'coniectura check --syntax' checks syntax only");
     } else if (!item.leafMark && warnedLeaves_.insert(item.name).second) {
         // Once per name: a leaf symbol is usually written in many places.
         sink_.Warning(item.loc, "no rule '" + item.name + "': the shape becomes a leaf (write '" +
@@ -570,7 +584,7 @@ void Compiler::CompileItem(const SuccessorItem &item, int32_t u, const Scope &sc
 
 std::optional<Program> Compiler::Run(const lang::Module &main) {
     program_.path = main.path;
-    LoadUnit(main, "", 0);
+    LoadUnit(main, "", 0, options_.style);
     // A file imported twice cites its rules once (its attrs once per alias).
     std::set<std::string> cited;
     for (const Unit &unit : units_) {
@@ -582,7 +596,9 @@ std::optional<Program> Compiler::Run(const lang::Module &main) {
     // Attr propagation: an imported attr takes the importer's attr of the same name.
     for (int32_t u = 0; u < static_cast<int32_t>(units_.size()); ++u) {
         for (const auto &[alias, child] : units_[u].imports) {
-            for (auto &[name, slot] : units_[child].attrs) {
+            const Unit &c = units_[child];
+            for (auto &[name, slot] : c.attrs) {
+                if (c.protectAll || c.protectedAttrs.count(name)) continue;
                 auto own = units_[u].attrs.find(name);
                 if (own != units_[u].attrs.end() && !program_.attrs[own->second].isConst &&
                     !program_.attrs[slot].isConst) {
@@ -823,20 +839,29 @@ std::optional<Program> CompileModule(const lang::Module &module, base::Diagnosti
 
 std::optional<Program> LoadProgram(const std::string &path, base::DiagnosticSink &sink,
                                    const CompileOptions &options) {
-    std::optional<std::string> text = base::ReadFile(path);
+    std::error_code dirError;
+    std::optional<std::string> text;
+    if (!fs::is_directory(path, dirError)) text = base::ReadFile(path);
     if (!text) {
-        sink.Error(base::FileLoc{base::InternFileName(path), 0, 0}, "cannot read rule file");
+        std::error_code ec;
+        std::string resolved = fs::absolute(path, ec).lexically_normal().string();
+        std::FILE *f = std::fopen(path.c_str(), "rb");
+        std::string reason = f ? "read error" : std::strerror(errno);
+        if (f) std::fclose(f);
+        if (fs::is_directory(path, ec)) reason = "is a directory";
+        sink.Error(base::FileLoc{base::InternFileName(path), 0, 0},
+                   "cannot read rule file '" + resolved + "': " + reason);
         return std::nullopt;
     }
-    std::optional<lang::Module> module = lang::Parse(*text, path, sink);
-    if (!module) return std::nullopt;
-    if (options.syntaxOnly) {
-        // Imports must still parse for a syntax check to be complete.
+    lang::Module module = lang::ParseRecovering(*text, path, sink);
+    if (!module.complete || options.syntaxOnly) {
+        // Imports must still parse for a syntax check to be complete, and
+        // missing ones are reported even when the file has syntax errors.
         Compiler c(sink, options);
-        c.LoadImportsOnly(*module);
+        c.LoadImportsOnly(module);
         return std::nullopt;
     }
-    std::optional<Program> program = CompileModule(*module, sink, options);
+    std::optional<Program> program = CompileModule(module, sink, options);
     if (program) {
         program->sourceHash = base::HashCombine(base::HashString(*text), program->sourceHash);
     }

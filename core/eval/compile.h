@@ -16,6 +16,15 @@ struct CompileOptions {
     std::vector<std::string> assetRoots;
     // Only parse (and resolve imports): `coniectura check --syntax`.
     bool syntaxOnly = false;
+    // The style of the main file to evaluate (`style Name` sections); "" or
+    // "Default" for the default style. An unknown name is an error.
+    std::string style;
+    // CityEngine's workspace: `/Project/rules/x.cga` imports resolve in it,
+    // and so do relative ones found neither beside the importing file nor in
+    // its project. "" guesses it: the folder holding the project (the nearest
+    // folder above the rule file with a `.project` file, else the parent of
+    // the `rules` folder the file is in).
+    std::string workspace;
 };
 
 // Reads, parses and compiles the rule file at `path` with its imports. Every

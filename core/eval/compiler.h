@@ -33,6 +33,15 @@ struct Unit {
     std::multimap<std::string, int32_t> functions;
     std::multimap<std::string, int32_t> rules;
     std::map<std::string, int32_t> imports;  // alias -> unit
+    std::vector<int32_t> unprefixed;         // `import "f.cga"`: names found as own
+    std::string style;                       // the style in force ("" default)
+    // The declarations in force: the default section's, redefined by those of
+    // the selected style and the styles it extends (see ActiveDecls).
+    std::vector<const lang::Decl *> decls;
+    // Attrs the importer's same-named attrs do not reach (`import p : "f" (a)`),
+    // or none of them (`()`).
+    std::set<std::string> protectedAttrs;
+    bool protectAll = false;
 };
 
 // What a condition on a derived sample (evidence) may name: attrs of the
@@ -50,6 +59,14 @@ struct Scope {
     const SampleNames *sample = nullptr;  // a condition on a derived sample
 };
 
+// The program's form of written annotations (compile_imports.cpp).
+std::vector<CAnnotation> Annotations(const std::vector<lang::Annotation> &written);
+
+// The declarations of `module` in force for `style` ("" or "Default": the
+// default section's); an unknown style is reported at `at`.
+std::vector<const lang::Decl *> ActiveDecls(const lang::Module &module, const std::string &style,
+                                            const FileLoc &at, base::DiagnosticSink &sink);
+
 class Compiler {
   public:
     Compiler(base::DiagnosticSink &sink, const CompileOptions &options)
@@ -60,11 +77,22 @@ class Compiler {
                                     const std::vector<std::string> &extra);
     std::optional<CExpr> SampleCondition(const Expr &e, const Program &program,
                                          const std::vector<std::string> &shapeNames);
-    void LoadImportsOnly(const lang::Module &main) { LoadUnit(main, "", 0); }
+    void LoadImportsOnly(const lang::Module &main) {
+        if (main.complete) {
+            LoadUnit(main, "", 0, options_.style);
+        } else {
+            CheckImportsExist(main);
+        }
+    }
 
   private:
-    int32_t LoadUnit(const lang::Module &module, const std::string &prefix, int depth);
+    int32_t LoadUnit(const lang::Module &module, const std::string &prefix, int depth,
+                     const std::string &style = "");
+    void LoadImport(const lang::Decl &d, int32_t id, int depth);
+    void CheckImportsExist(const lang::Module &module);
+    std::optional<int32_t> QualifiedTarget(const lang::Decl &d, int32_t u, std::string &name);
     void Declare(int32_t unit);
+    void DeclareRule(int32_t u, const lang::Decl &d, std::set<std::string> &seen);
     void CompileBodies(int32_t unit);
     void CollectCitations(const Unit &unit, bool rules);
 
@@ -85,6 +113,16 @@ class Compiler {
     int32_t AddSite(const FileLoc &loc, bool isCase, std::vector<double> probabilities,
                     std::vector<std::string> labels, const std::string &owner);
     std::string Keyword(const Expr &e) const;
+    // `unit`, or the first of its unprefixed imports (`import "f.cga"`) whose
+    // `member` holds `name`: where an unqualified name is found.
+    template <typename Map>
+    const Unit &Holder(const Unit &unit, Map Unit::*member, const std::string &name) const {
+        if ((unit.*member).count(name)) return unit;
+        for (int32_t c : unit.unprefixed) {
+            if ((units_[c].*member).count(name)) return units_[c];
+        }
+        return unit;
+    }
 
     base::DiagnosticSink &sink_;
     const CompileOptions &options_;
@@ -99,6 +137,10 @@ class Compiler {
     std::set<int32_t> overridden_;           // attr slots set by `import a (x = …)`
     std::set<std::string> warnedLeaves_;
     std::set<std::string> warnedMarks_;  // `Name.` where a rule Name exists
+    // `imp.Rule -->`: the rule each qualified declaration defines, and the
+    // rules so redefined ("unit:Name/arity"), which their own file then skips.
+    std::map<const lang::Decl *, int32_t> qualifiedRules_;
+    std::set<std::string> redefined_;
 };
 
 }  // namespace coniectura::eval::compile_detail

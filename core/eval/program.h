@@ -146,12 +146,23 @@ struct CSuccessor {
     std::vector<CItem> items;
 };
 
+// An annotation as written above a declaration (`@Enum(4, 6)`, `@Range(min=1,
+// max=3)`): each argument keyed or positional ("" key), its value the literal
+// written (a name such as `separatedShapes` as its text; any other expression
+// as its printed text). Kept for the tools that read them (override checks).
+struct CAnnotation {
+    std::string name;
+    std::vector<std::pair<std::string, Value>> args;
+    FileLoc loc;
+};
+
 struct CRule {
     std::string name;
     int32_t symbol = -1;
     int32_t arity = 0;
     CSuccessor body;
     FileLoc loc;
+    std::vector<CAnnotation> annotations;
 };
 
 struct CFunction {
@@ -166,6 +177,7 @@ struct CAttr {
     CExpr init;
     FileLoc loc;
     bool isConst = false;
+    std::vector<CAnnotation> annotations;
 };
 
 // A stochastic block or case block of the rules, by file location.

@@ -8,6 +8,7 @@ const char *ToString(UnaryOp op) {
     case UnaryOp::Plus: return "+";
     case UnaryOp::Not: return "!";
     case UnaryOp::Relative: return "'";
+    case UnaryOp::Floating: return "~";
     }
     return "?";
 }

@@ -26,8 +26,9 @@ struct Successor;
 // Expressions
 
 // Relative: the `'x` prefix in operation arguments (`s('1, '0.5, '1)`), "x times the
-// scope size along the argument's axis".
-enum class UnaryOp { Neg, Plus, Not, Relative };
+// scope size along the argument's axis". Floating: the `~x` prefix the reference
+// allows in some operation arguments (`tileUV(0, ~2, '1)`).
+enum class UnaryOp { Neg, Plus, Not, Relative, Floating };
 enum class BinaryOp { Add, Sub, Mul, Div, Mod, Eq, Ne, Lt, Le, Gt, Ge, And, Or };
 
 const char *ToString(UnaryOp op);
@@ -151,6 +152,9 @@ struct Successor {
 struct AnnotationArg {
     std::string key;  // empty for positional
     ExprPtr value;
+    // `@Handle(shape=Wall^2)`: the number after '^' (a handle's shape
+    // occurrence), as written; empty when there is none.
+    std::string occurrence;
 };
 
 struct Annotation {
@@ -165,6 +169,9 @@ struct Param {
     std::string name;
 };
 
+// One entry of an import's attribute list: `a = e` overrides the imported
+// attr a with e (evaluated in the importing file); a bare `a` (value null)
+// protects it from the importer's attr of the same name.
 struct ImportOverride {
     FileLoc loc;
     std::string name;
@@ -176,9 +183,9 @@ struct Decl {
         Version,   // version "2016.1"      text
         Attr,      // attr name = value
         Const,     // const name = value
-        Function,  // name(params) = value
-        Rule,      // Name(params) --> body
-        Import,    // import name (overrides) : "path"    name, text = path
+        Function,  // name[(params)] = value
+        Rule,      // [prefix.]Name[(params)] --> body
+        Import,    // import [name [(styles)] :] "path" [(overrides)]   text = path
         Style,     // style name [extends base]           name, text = base
     };
 
@@ -192,6 +199,13 @@ struct Decl {
     ExprPtr value;                          // Attr, Const, Function
     std::unique_ptr<Successor> body;        // Rule
     std::vector<ImportOverride> overrides;  // Import
+    // Import: `(…)` written after the path (`()` protects every attr); the
+    // styles chosen in `import p (A, B) : "f.cga"`.
+    bool overrideParens = false;
+    std::vector<std::string> styles;
+    // The `style` section the declaration stands in ("" for the default
+    // style): every declaration after `style Name` belongs to it.
+    std::string style;
     // Comments on the lines directly above the declaration, in order, without
     // their markers; and the comment ending its first line.
     std::vector<std::string> leadingComments;
@@ -225,6 +239,9 @@ struct Module {
     // would drop them, so `coniectura fmt` refuses the file. Not compared by
     // lang::StructurallyEqual (they are source positions).
     std::vector<FileLoc> unkeptComments;
+    // False when the parser reported errors (lang::ParseRecovering): the
+    // declarations are those that parsed.
+    bool complete = true;
 };
 
 }  // namespace coniectura::lang

@@ -183,7 +183,8 @@ class Comparer {
                List("args", a.args, b.args, &Comparer::AnnotationArgEq);
     }
     bool AnnotationArgEq(const lang::AnnotationArg &a, const lang::AnnotationArg &b) {
-        return Same("key", a.key, b.key) && Child("value", a.value, b.value, &Comparer::ExprEq);
+        return Same("key", a.key, b.key) && Same("occurrence", a.occurrence, b.occurrence) &&
+               Child("value", a.value, b.value, &Comparer::ExprEq);
     }
     bool ParamEq(const lang::Param &a, const lang::Param &b) {
         return Same("name", a.name, b.name);
@@ -207,6 +208,8 @@ class Comparer {
                List("annotations", a.annotations, b.annotations, &Comparer::AnnotationEq) &&
                List("params", a.params, b.params, &Comparer::ParamEq) &&
                List("overrides", a.overrides, b.overrides, &Comparer::OverrideEq) &&
+               Same("overrideParens", a.overrideParens, b.overrideParens) &&
+               Same("styles", a.styles, b.styles) && Same("style", a.style, b.style) &&
                Child("value", a.value, b.value, &Comparer::ExprEq) &&
                Child("body", a.body, b.body, &Comparer::SuccessorEq);
     }

@@ -40,6 +40,7 @@ TokenKind SingleCharKind(char c) {
     case '*': return TokenKind::Star;
     case '/': return TokenKind::Slash;
     case '%': return TokenKind::Percent;
+    case '^': return TokenKind::Caret;
     default: return TokenKind::Error;
     }
 }

@@ -77,7 +77,7 @@ class Parser {
         panic_ = toks_[0].afterLexError;
     }
 
-    std::optional<Module> ParseModule(std::string_view path) {
+    Module ParseModule(std::string_view path) {
         Module module;
         module.path = std::string(path);
         while (!Check(K::EndOfFile)) {
@@ -102,7 +102,7 @@ class Parser {
         for (size_t i = 0; i < claimed_.size(); ++i) {
             if (!claimed_[i]) module.unkeptComments.push_back(lexed_.comments[i].loc);
         }
-        if (errors_ > 0) return std::nullopt;
+        module.complete = errors_ == 0;
         return module;
     }
 
@@ -394,6 +394,8 @@ class Parser {
         default: ReportStray(nullptr); return;
         }
         if (panic_) return;
+        if (d.kind == Decl::Kind::Style) style_ = d.name;
+        d.style = style_;
         TakeTrailingComment(first, head, d);
         // What follows must start the next declaration (an identifier first on
         // its line is left to ParseDecl, which explains a missing '-->').
@@ -465,6 +467,10 @@ class Parser {
             }
             arg.value = ParseExpr();
             if (panic_) return a;
+            if (Match(K::Caret)) {
+                if (Check(K::Number)) arg.occurrence = std::string(Cur().text);
+                if (!Expect(K::Number, "the occurrence number after '^' (shape=Wall^2)")) return a;
+            }
             a.args.push_back(std::move(arg));
             if (Match(K::Comma)) continue;
             Expect(K::RightParen,
@@ -473,34 +479,70 @@ class Parser {
         }
     }
 
+    // import [NAME [ "(" styles | overrides ")" ] ":"] STRING [ "(" [ entries ] ")" ]
     void ParseImport(Decl &d) {
         d.kind = Decl::Kind::Import;
         Advance();
-        if (!DeclName(d, "the name of the import (import name : \"file.cga\")")) return;
-        if (Match(K::LeftParen)) {
-            while (true) {
-                ImportOverride o;
-                o.loc = Cur().loc;
-                if (!Check(K::Identifier)) return Expected("an attribute name to override");
-                o.name = std::string(Cur().text);
-                Advance();
-                if (!Expect(K::Equal, [&] { return "'=' after '" + o.name + "'"; })) return;
-                o.value = ParseExpr();
-                if (panic_) return;
-                d.overrides.push_back(std::move(o));
-                if (Match(K::Comma)) continue;
-                if (!Expect(K::RightParen, "',' or ')' in the overrides of the import")) return;
-                break;
-            }
+        if (!Check(K::String)) {
+            if (!DeclName(d, "the name of the import (import name : \"file.cga\")")) return;
+            if (Match(K::LeftParen) && !ParseImportList(d, true)) return;
+            if (!Expect(K::Colon, [&] { return "':' before the path of import '" + d.name + "'"; }))
+                return;
         }
-        if (!Expect(K::Colon, [&] { return "':' before the path of import '" + d.name + "'"; }))
-            return;
         if (Check(K::String)) d.text = UnescapeString(Cur().text);
-        Expect(K::String, [&] { return "the path string of import '" + d.name + "'"; });
+        if (!Expect(K::String, [&] { return "the path string of import '" + d.name + "'"; }))
+            return;
+        if (Match(K::LeftParen)) {
+            d.overrideParens = true;
+            ParseImportList(d, false);
+        }
+    }
+
+    // After '(' up to ')': before the path, style names or (Coniectura's
+    // older form) `a = e` overrides; after it, `a = e` overrides and bare
+    // names of protected attrs.
+    bool ParseImportList(Decl &d, bool beforePath) {
+        if (Match(K::RightParen)) return true;
+        while (true) {
+            if (!Check(K::Identifier)) {
+                Expected(beforePath ? "a style name or an attr override"
+                                    : "an attribute name to protect or override");
+                return false;
+            }
+            ImportOverride o;
+            o.loc = Cur().loc;
+            o.name = std::string(Cur().text);
+            Advance();
+            if (Check(K::Arrow)) {
+                ErrorAt(o.loc, "overriding the extension rule '" + o.name +
+                                   "' of an import is not supported yet (CGA reference: import)");
+                return false;
+            }
+            if (Match(K::Equal)) {
+                o.value = ParseExpr();
+                if (panic_) return false;
+                if (beforePath) d.overrideParens = true;
+                d.overrides.push_back(std::move(o));
+            } else if (beforePath) {
+                d.styles.push_back(o.name);
+            } else {
+                d.overrides.push_back(std::move(o));
+            }
+            if (Match(K::Comma)) continue;
+            return Expect(K::RightParen, beforePath ? "',' or ')' in the styles of the import"
+                                                    : "',' or ')' in the attrs of the import");
+        }
     }
 
     void ParseRuleOrFunction(Decl &d) {
-        if (!DeclName(d, "a rule name")) return;
+        // `imp.Rule -->` redefines a rule of an import; other names are plain.
+        bool qualified = Cur().text.find('.') != std::string_view::npos;
+        if (qualified) {
+            d.name = std::string(Cur().text);
+            Advance();
+        } else if (!DeclName(d, "a rule name")) {
+            return;
+        }
         if (Match(K::LeftParen)) {
             d.hasParens = true;
             if (!Match(K::RightParen)) {
@@ -518,21 +560,41 @@ class Parser {
                 }
             }
         }
+        if (qualified && !Check(K::Arrow)) {
+            ErrorAt(d.loc, "a declared name cannot contain '.': " + Quoted(d.name) +
+                               " (only a rule may be qualified: 'imp.Rule --> …' redefines "
+                               "a rule of an import)");
+            return;
+        }
         if (Match(K::Arrow)) {
             d.kind = Decl::Kind::Rule;
             d.body = ParseSuccessor(false);
             if (!panic_ && d.body->items.empty())
                 Expected("a successor after '-->' (write NIL to delete the shape)");
-        } else if (Check(K::Equal) && d.hasParens) {
+            if (!panic_) WarnStrayLeaves(d);
+        } else if (Check(K::Equal)) {
+            // `f(a) = …`, and `f = …`: a function without parameters,
+            // evaluated at every call (unlike an attr or a const).
             d.kind = Decl::Kind::Function;
             Advance();
             d.value = ParseExpr();
-        } else if (Check(K::Equal)) {
-            ErrorAt(d.loc, "'" + d.name + " = …' declares nothing: write 'attr " + d.name +
-                               " = …', 'const " + d.name + " = …' or a function '" + d.name +
-                               "() = …'");
         } else {
             Expected("'-->' after the rule head '" + d.name + "'");
+        }
+    }
+
+    // `A --> B` then `Wall.` at the start of a line below: whitespace has no
+    // meaning, so Wall joins A's successor, which an unindented line rarely means.
+    void WarnStrayLeaves(const Decl &d) {
+        for (const SuccessorItem &item : d.body->items) {
+            if (item.kind != SuccessorItem::Kind::Call || !item.leafMark || item.hasParens ||
+                item.loc.col != 1 || item.loc.line <= d.loc.line)
+                continue;
+            sink_.Warning(item.loc, "'" + item.name + ".' at the start of line " +
+                                        std::to_string(item.loc.line) +
+                                        " continues the successor of rule '" + d.name + "' (line " +
+                                        std::to_string(d.loc.line) +
+                                        "); indent it if it belongs there");
         }
     }
 
@@ -852,15 +914,18 @@ class Parser {
         case K::Minus:
         case K::Plus:
         case K::Bang:
+        case K::Tilde:
         case K::Quote: {
             ExprPtr e = NewExpr(Expr::Kind::Unary, loc);
-            e->unaryOp = t.kind == K::Minus  ? UnaryOp::Neg
-                         : t.kind == K::Plus ? UnaryOp::Plus
-                         : t.kind == K::Bang ? UnaryOp::Not
-                                             : UnaryOp::Relative;
+            e->unaryOp = t.kind == K::Minus   ? UnaryOp::Neg
+                         : t.kind == K::Plus  ? UnaryOp::Plus
+                         : t.kind == K::Bang  ? UnaryOp::Not
+                         : t.kind == K::Tilde ? UnaryOp::Floating
+                                              : UnaryOp::Relative;
             Advance();
-            // `'x` takes the whole argument: s('0.5 * w, '1, '1).
-            e->lhs = ParseExpr(e->unaryOp == UnaryOp::Relative ? 1 : kUnaryBindingPower);
+            // `'x` and `~x` take the whole argument: s('0.5 * w, '1, '1).
+            bool size = e->unaryOp == UnaryOp::Relative || e->unaryOp == UnaryOp::Floating;
+            e->lhs = ParseExpr(size ? 1 : kUnaryBindingPower);
             return e;
         }
         default: Expected("an expression"); return NewExpr(Expr::Kind::Number, loc);
@@ -934,6 +999,7 @@ class Parser {
     int depth_ = 0;
     int errors_ = 0;
     bool panic_ = false;
+    std::string style_;  // the style section being read ("" before any)
 };
 
 }  // namespace
@@ -959,6 +1025,13 @@ int Precedence(BinaryOp op) {
 
 std::optional<Module> Parse(std::string_view source, std::string_view path,
                             base::DiagnosticSink &sink) {
+    Parser parser(source, path, sink);
+    Module module = parser.ParseModule(path);
+    if (!module.complete) return std::nullopt;
+    return module;
+}
+
+Module ParseRecovering(std::string_view source, std::string_view path, base::DiagnosticSink &sink) {
     Parser parser(source, path, sink);
     return parser.ParseModule(path);
 }

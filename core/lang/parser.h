@@ -8,15 +8,18 @@
 //   decl        = { annotation } ( version | attr | const | import | style
 //                                 | function | rule ) ;
 //   annotation  = "@" NAME [ "(" [ annotArg { "," annotArg } ] ")" ] ;
-//   annotArg    = [ NAME "=" ] expr ;
+//   annotArg    = [ NAME "=" ] expr [ "^" NUMBER ] ;   (* @Handle(shape=Wall^2) *)
 //   version     = "version" STRING ;
 //   attr        = "attr" NAME "=" expr ;
 //   const       = "const" NAME "=" expr ;
-//   import      = "import" NAME [ "(" override { "," override } ")" ] ":" STRING ;
-//   override    = NAME "=" expr ;
-//   style       = "style" NAME [ "extends" NAME ] ;
-//   function    = NAME params "=" expr ;          (* `f = 1` is an error: attr/const *)
-//   rule        = NAME [ params ] "-->" successor ;  (* at least one item *)
+//   import      = "import" [ NAME [ "(" styles ")" ] ":" ] STRING
+//                 [ "(" [ override { "," override } ] ")" ] ;
+//   styles      = NAME { "," NAME } | override { "," override } ;  (* older form *)
+//   override    = NAME "=" expr | NAME ;        (* a bare NAME protects the attr *)
+//   style       = "style" NAME [ "extends" NAME ] ;  (* later decls belong to it *)
+//   function    = NAME [ params ] "=" expr ;    (* `f = 1`: no parameters *)
+//   rule        = QNAME [ params ] "-->" successor ;  (* at least one item; QNAME
+//                                                        may be `imp.Rule` *)
 //   params      = "(" [ NAME { "," NAME } ] ")" ;
 //
 //   successor   = { item } ;
@@ -42,7 +45,7 @@
 //   primary     = NUMBER | STRING | "true" | "false" | NAME [ "(" [ args ] ")" ]
 //               | "(" expr ")" | array | stochastic<expr> | case<expr> ;
 //   args        = arg { "," arg } ;
-//   arg         = [ "'" ] expr ;        (* `s('1, '1, 0)`: Expr::relative *)
+//   arg         = [ "'" | "~" ] expr ;  (* `s('1, '1, 0)`: Unary Relative/Floating *)
 //   array       = "[" [ expr { ( "," | ";" ) expr } ] "]" ;  (* rows split by ";" *)
 //
 // Precedence, loosest first: || , && , == != , < <= > >= , + - , * / % ,
@@ -104,6 +107,12 @@ namespace coniectura::lang {
 // error of the file. Returns the module, or nothing when there were errors.
 [[nodiscard]] std::optional<Module> Parse(std::string_view source, std::string_view path,
                                           base::DiagnosticSink &sink);
+
+// As Parse, but returns what was read even after errors: the declarations
+// that parsed (Module::complete false when there were errors). For checks
+// that must still run on a broken file (its imports exist).
+[[nodiscard]] Module ParseRecovering(std::string_view source, std::string_view path,
+                                     base::DiagnosticSink &sink);
 
 // Parses `text` as one expression (an evidence condition, an attr override),
 // with nothing after it but comments. `origin` is where the text stands in its

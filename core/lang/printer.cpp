@@ -53,7 +53,9 @@ bool ContainsBlock(const Successor &s) {
 // Does the expression print with a block as its last part (no bracket after)?
 bool EndsWithBlock(const Expr &e) {
     if (e.kind == Expr::Kind::Stochastic || e.kind == Expr::Kind::Case) return true;
-    return e.kind == Expr::Kind::Unary && e.unaryOp == UnaryOp::Relative && EndsWithBlock(*e.lhs);
+    return e.kind == Expr::Kind::Unary &&
+           (e.unaryOp == UnaryOp::Relative || e.unaryOp == UnaryOp::Floating) &&
+           EndsWithBlock(*e.lhs);
 }
 
 // Binding power of an expression as printed: operands bind tighter than their
@@ -61,7 +63,10 @@ bool EndsWithBlock(const Expr &e) {
 int Precedence(const Expr &e) {
     switch (e.kind) {
     case Expr::Kind::Binary: return Precedence(e.binaryOp);
-    case Expr::Kind::Unary: return e.unaryOp == UnaryOp::Relative ? 0 : kUnaryBindingPower;
+    case Expr::Kind::Unary:
+        return e.unaryOp == UnaryOp::Relative || e.unaryOp == UnaryOp::Floating
+                   ? 0
+                   : kUnaryBindingPower;
     case Expr::Kind::Stochastic:
     case Expr::Kind::Case: return 0;
     default: return kUnaryBindingPower + 1;  // postfix and primaries
@@ -254,6 +259,31 @@ class Printer {
 
     // -- Declarations ---------------------------------------------------------
 
+    // `import p (Style) : "f.cga" (a = e, b)`, the attrs always after the path.
+    void PrintImport(const Decl &d) {
+        Word("import ", 0);
+        if (!d.name.empty()) {
+            Word(d.name, 0);
+            if (!d.styles.empty()) {
+                std::string list;
+                for (const std::string &st : d.styles) list += (list.empty() ? "" : ", ") + st;
+                Word(" (" + list + ")", 0);
+            }
+            Word(" : ", 0);
+        }
+        Word(QuoteString(d.text), 0);
+        if (!d.overrideParens) return;
+        Word(" (", 0);
+        for (size_t i = 0; i < d.overrides.size(); ++i) {
+            if (i > 0) Word(", ", 0);
+            Word(d.overrides[i].name, 0);
+            if (!d.overrides[i].value) continue;
+            Word(" = ", 0);
+            PrintExpr(*d.overrides[i].value, 0, 0);
+        }
+        Word(")", 0);
+    }
+
     void PrintDecl(const Decl &d) {
         if (!d.detachedComments.empty()) {
             CommentLines(d.detachedComments, d.detachedCommentsAsWritten);
@@ -268,6 +298,7 @@ class Printer {
                     if (i > 0) Word(", ", 0);
                     if (!a.args[i].key.empty()) Word(a.args[i].key + "=", 0);
                     PrintExpr(*a.args[i].value, 0, 0);
+                    if (!a.args[i].occurrence.empty()) Word("^" + a.args[i].occurrence, 0);
                 }
                 Word(")", 0);
             }
@@ -284,7 +315,7 @@ class Printer {
             break;
         case Decl::Kind::Function:
             Word(d.name, 0);
-            Params(d, true);
+            Params(d, d.hasParens);
             Word(" =", 0);
             Value(*d.value);
             break;
@@ -294,19 +325,7 @@ class Printer {
             Word(" -->", 0);
             RuleBody(d);
             break;
-        case Decl::Kind::Import:
-            Word("import " + d.name, 0);
-            if (!d.overrides.empty()) {
-                Word("(", 0);
-                for (size_t i = 0; i < d.overrides.size(); ++i) {
-                    if (i > 0) Word(", ", 0);
-                    Word(d.overrides[i].name + " = ", 0);
-                    PrintExpr(*d.overrides[i].value, 0, 0);
-                }
-                Word(")", 0);
-            }
-            Word(" : " + QuoteString(d.text), 0);
-            break;
+        case Decl::Kind::Import: PrintImport(d); break;
         case Decl::Kind::Style:
             Word("style " + d.name, 0);
             if (!d.text.empty()) Word(" extends " + d.text, 0);

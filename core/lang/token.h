@@ -61,6 +61,7 @@ enum class TokenKind : uint8_t {
     Dot,           // `.` not followed by a name: the leaf mark of `Floor.`
     Tilde,         // ~ floating size prefix
     Quote,         // ' relative size prefix
+    Caret,         // ^ only in annotation arguments: @Handle(shape=Wall^2)
 
     EndOfFile,
     Error,  // `text` is the message; `loc` points at the offending character

@@ -8,6 +8,7 @@
 //   // expect leaf KEY origin X Y Z          exact scope origin
 //   // expect diagnostic L:C: KIND: TEXT     a compile diagnostic (KIND error|warning)
 //   // expect failure L:C: TEXT              the derivation fails there
+//   // style: NAME                           compile the rule file's style NAME
 // Numbers compare to 1e-9.
 #include <filesystem>
 #include <fstream>
@@ -62,6 +63,7 @@ TEST_P(Golden, MeetsItsExpectations) {
     std::string text = *base::ReadFile(path);
     std::string shape = "lot 10x10";
     uint64_t seed = 1;
+    CompileOptions options;
     std::vector<std::string> expectations;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);) {
@@ -72,13 +74,15 @@ TEST_P(Golden, MeetsItsExpectations) {
             shape = body.substr(7);
         else if (body.rfind("seed: ", 0) == 0)
             seed = std::stoull(body.substr(6));
+        else if (body.rfind("style: ", 0) == 0)
+            options.style = body.substr(7);
         else if (body.rfind("expect ", 0) == 0)
             expectations.push_back(body.substr(7));
     }
     ASSERT_FALSE(expectations.empty()) << path << " states no expectations";
 
     base::DiagnosticSink sink;
-    std::optional<Program> program = LoadProgram(path, sink);
+    std::optional<Program> program = LoadProgram(path, sink, options);
     std::vector<std::string> diags;
     for (const base::Diagnostic &d : sink.Sorted()) {
         diags.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + ": " +

@@ -118,6 +118,151 @@ TEST(Parser, Annotations) {
     EXPECT_EQ(m.decls[0].loc.line, 7);  // the declaration proper
 }
 
+TEST(Parser, FunctionsWithoutParameters) {
+    Module m = ParseOk(
+        "w = 50%: 1 else: 2\n"
+        "c = case scope.sx > 3: 1 else: 0\n"
+        "nest = 30%: (case w > 1: 1 else: 2)\n"
+        "    else: 20%: 3 else: 4\n"
+        "plain = scope.sx / 2\n"
+        "Lot --> A\n");
+    ASSERT_EQ(m.decls.size(), 5u);
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(m.decls[i].kind, DK::Function) << i;
+        EXPECT_FALSE(m.decls[i].hasParens) << i;
+        EXPECT_TRUE(m.decls[i].params.empty()) << i;
+    }
+    EXPECT_EQ(m.decls[0].name, "w");
+    EXPECT_EQ(m.decls[0].value->kind, EK::Stochastic);
+    EXPECT_EQ(m.decls[1].value->kind, EK::Case);
+    const Expr &nest = *m.decls[2].value;
+    ASSERT_EQ(nest.kind, EK::Stochastic);
+    EXPECT_EQ(nest.stochastic[0].body->kind, EK::Case);
+    EXPECT_EQ(nest.elseBody->kind, EK::Stochastic);
+    EXPECT_EQ(m.decls[3].value->kind, EK::Binary);
+    EXPECT_EQ(m.decls[4].kind, DK::Rule);
+}
+
+TEST(Parser, QualifiedRuleRedefinesAnImportedRule) {
+    Module m = ParseOk(
+        "import towers : \"towers.cga\"\n"
+        "towers.Mass --> Mass\n"
+        "towers.Roof(h) --> 50%: A else: B\n");
+    ASSERT_EQ(m.decls.size(), 3u);
+    EXPECT_EQ(m.decls[1].kind, DK::Rule);
+    EXPECT_EQ(m.decls[1].name, "towers.Mass");
+    EXPECT_EQ(m.decls[1].body->items[0].name, "Mass");
+    EXPECT_EQ(m.decls[2].name, "towers.Roof");
+    EXPECT_EQ(m.decls[2].params.size(), 1u);
+}
+
+TEST(Parser, ImportForms) {
+    Module m = ParseOk(
+        "import a : \"a.cga\"\n"
+        "import b : \"b.cga\" (h = 3, look)\n"
+        "import c : \"c.cga\" ()\n"
+        "import \"d.cga\"\n"
+        "import e (Night, Day) : \"e.cga\"\n"
+        "import f (h = 2) : \"f.cga\"\n");
+    ASSERT_EQ(m.decls.size(), 6u);
+    for (const Decl &d : m.decls) EXPECT_EQ(d.kind, DK::Import);
+    EXPECT_FALSE(m.decls[0].overrideParens);
+    EXPECT_TRUE(m.decls[1].overrideParens);
+    ASSERT_EQ(m.decls[1].overrides.size(), 2u);
+    EXPECT_EQ(m.decls[1].overrides[0].value->number, 3);
+    EXPECT_EQ(m.decls[1].overrides[1].name, "look");
+    EXPECT_EQ(m.decls[1].overrides[1].value, nullptr);  // protected
+    EXPECT_TRUE(m.decls[2].overrideParens);
+    EXPECT_TRUE(m.decls[2].overrides.empty());  // every attr protected
+    EXPECT_EQ(m.decls[3].name, "");
+    EXPECT_EQ(m.decls[3].text, "d.cga");
+    EXPECT_EQ(m.decls[4].styles, (std::vector<std::string>{"Night", "Day"}));
+    EXPECT_TRUE(m.decls[4].overrides.empty());
+    ASSERT_EQ(m.decls[5].overrides.size(), 1u);  // the older form, before the path
+    EXPECT_EQ(m.decls[5].overrides[0].name, "h");
+}
+
+TEST(Parser, StyleSectionsOwnTheDeclarationsBelowThem) {
+    Module m = ParseOk(
+        "attr h = 1\nLot --> A\n"
+        "style Tall\nattr h = 2\n"
+        "style Taller extends Tall\nattr h = 3\nLot --> B\n");
+    ASSERT_EQ(m.decls.size(), 7u);
+    EXPECT_EQ(m.decls[0].style, "");
+    EXPECT_EQ(m.decls[1].style, "");
+    EXPECT_EQ(m.decls[2].style, "Tall");
+    EXPECT_EQ(m.decls[3].style, "Tall");
+    EXPECT_EQ(m.decls[5].style, "Taller");
+    EXPECT_EQ(m.decls[6].style, "Taller");
+    EXPECT_EQ(m.decls[4].text, "Tall");
+}
+
+TEST(Parser, EveryAnnotationWithItsArguments) {
+    Module m = ParseOk(
+        "@Range(min=3, max=7, stepsize=1, restricted=false)\n"
+        "@Enum(4, 6, restricted=true)\n@Order(2)\n@Group(\"Roof\", 1)\n"
+        "@Description(\"wide\\nline\")\n@File(\"obj\", \"fbx\")\n@Color\n@Angle\n@Distance\n"
+        "@Percent\n@Hidden\n@Handle(shape=Wall^4, axis=y, reference=center)\n"
+        "@Location\n@Whatever(-1, x.y, [1, 2])\n"
+        "attr a = 4\n"
+        "@InPoint\n@Out(granularity=separatedShapes)\n@StartRule\nLot --> A\n");
+    ASSERT_EQ(m.decls.size(), 2u);
+    const auto &a = m.decls[0].annotations;
+    ASSERT_EQ(a.size(), 14u);
+    EXPECT_EQ(a[0].args[3].key, "restricted");
+    EXPECT_EQ(a[0].args[3].value->kind, EK::Bool);
+    EXPECT_EQ(a[1].args.size(), 3u);
+    EXPECT_EQ(a[11].name, "Handle");
+    EXPECT_EQ(a[11].args[0].key, "shape");
+    EXPECT_EQ(a[11].args[0].value->text, "Wall");
+    EXPECT_EQ(a[11].args[0].occurrence, "4");
+    EXPECT_EQ(a[11].args[2].value->text, "center");
+    EXPECT_EQ(a[13].name, "Whatever");
+    EXPECT_EQ(a[13].args[2].value->kind, EK::Array);
+    const auto &r = m.decls[1].annotations;
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_EQ(r[1].args[0].value->text, "separatedShapes");
+}
+
+TEST(Parser, LeafSymbolsNamedLikeOperations) {
+    Module m = ParseOk("Lot --> r. s. t.\n");
+    const Successor &body = *m.decls[0].body;
+    ASSERT_EQ(body.items.size(), 3u);
+    EXPECT_EQ(body.items[0].name, "r");
+    EXPECT_TRUE(body.items[0].leafMark);
+    EXPECT_FALSE(body.items[0].hasParens);
+}
+
+TEST(Parser, FloatingAndRelativeArguments) {
+    Module m = ParseOk("Lot --> tileUV(0, ~2, '1) A\n");
+    const SuccessorItem &call = m.decls[0].body->items[0];
+    ASSERT_EQ(call.args.size(), 3u);
+    EXPECT_EQ(call.args[1]->kind, EK::Unary);
+    EXPECT_EQ(call.args[1]->unaryOp, UnaryOp::Floating);
+    EXPECT_EQ(call.args[1]->lhs->number, 2);
+    EXPECT_EQ(call.args[2]->unaryOp, UnaryOp::Relative);
+}
+
+TEST(Parser, StrayLeafAtColumnOneIsWarned) {
+    base::DiagnosticSink sink;
+    std::optional<Module> m = Parse("A --> B\nWall.\nC --> D\n  Roof.\n", "w.cga", sink);
+    ASSERT_TRUE(m.has_value());
+    EXPECT_EQ(m->decls[0].body->items.size(), 2u);  // Wall. joins A's successor
+    EXPECT_EQ(sink.ToString(),
+              "w.cga:2:1: warning: 'Wall.' at the start of line 2 continues the successor "
+              "of rule 'A' (line 1); indent it if it belongs there\n");
+}
+
+TEST(Parser, RecoveringKeepsTheDeclarationsThatParsed) {
+    base::DiagnosticSink sink;
+    Module m = ParseRecovering("import a : \"a.cga\"\nA --> ]\nB --> C\n", "r.cga", sink);
+    EXPECT_FALSE(m.complete);
+    EXPECT_EQ(sink.ErrorCount(), 1);
+    ASSERT_EQ(m.decls.size(), 2u);
+    EXPECT_EQ(m.decls[0].kind, DK::Import);
+    EXPECT_EQ(m.decls[1].name, "B");
+}
+
 TEST(Parser, Literals) {
     EXPECT_EQ(Value(ParseValue("3")).number, 3);
     EXPECT_EQ(Value(ParseValue(".6")).number, 0.6);

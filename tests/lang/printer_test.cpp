@@ -62,7 +62,14 @@ TEST(Printer, ShippedRuleFilesRoundTrip) {
         std::filesystem::path root = std::filesystem::path(CONIECTURA_SOURCE_DIR) / dir;
         for (const auto &entry : std::filesystem::recursive_directory_iterator(root)) {
             if (entry.path().extension() != ".cga") continue;
-            ExpectRoundTrip(ReadText(entry.path()), entry.path().string());
+            std::string text = ReadText(entry.path());
+            // A golden file about a syntax error (import_missing.cga) has
+            // nothing to print.
+            base::DiagnosticSink sink;
+            if (!Parse(text, "golden.cga", sink) &&
+                text.find("// expect diagnostic") != std::string::npos)
+                continue;
+            ExpectRoundTrip(text, entry.path().string());
             ++files;
         }
     }
@@ -156,7 +163,7 @@ TEST(Printer, CanonicalDeclarations) {
         "f(x,y)=x*(y+1)\nR(p)-->A(p)B.[C]NIL\n");
     EXPECT_EQ(Print(m),
               "version \"2016.1\"\n"
-              "import imp(a = 1, b = 2) : \"x.cga\"\n"
+              "import imp : \"x.cga\" (a = 1, b = 2)\n"
               "\n"
               "style S extends T\n"
               "\n"

@@ -1,0 +1,317 @@
+// The units of a program: the main file, the files it imports (found as
+// CityEngine finds them) and the declarations of each in force for the
+// selected style.
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/base/hash.h"
+#include "core/eval/compiler.h"
+#include "core/lang/parser.h"
+#include "core/lang/printer.h"
+
+namespace coniectura::eval::compile_detail {
+
+namespace {
+
+// The whole file, or nothing with the operating system's reason.
+std::optional<std::string> ReadWithReason(const fs::path &path, std::string &reason) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+        reason = "is a directory";
+        return std::nullopt;
+    }
+    std::FILE *f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+        reason = std::strerror(errno);
+        return std::nullopt;
+    }
+    std::string text;
+    char buf[65536];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+    bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed) {
+        reason = "read error";
+        return std::nullopt;
+    }
+    return text;
+}
+
+// The project a rule file belongs to: the nearest folder above it holding a
+// `.project` file (a CityEngine project), else the parent of the nearest
+// `rules` folder it is in; "" when neither.
+fs::path ProjectRoot(const fs::path &dir) {
+    std::error_code ec;
+    for (fs::path d = dir; !d.empty(); d = d.parent_path()) {
+        if (fs::exists(d / ".project", ec)) return d;
+        if (d == d.parent_path()) break;
+    }
+    for (fs::path d = dir; !d.empty(); d = d.parent_path()) {
+        if (d.filename() == "rules") return d.parent_path();
+        if (d == d.parent_path()) break;
+    }
+    return {};
+}
+
+// Where CityEngine's asset search looks for `written` from a file in `dir`:
+// `/Project/…` in the workspace (then as an absolute path); a relative path
+// beside the importing file, then in its project, then in the workspace
+// (`Project/rules/x.cga`).
+std::vector<fs::path> ImportCandidates(const std::string &written, const fs::path &dir,
+                                       const std::string &workspaceOption) {
+    std::error_code ec;
+    fs::path here = fs::absolute(dir.empty() ? fs::path(".") : dir, ec).lexically_normal();
+    fs::path project = ProjectRoot(here);
+    fs::path workspace = !workspaceOption.empty() ? fs::path(workspaceOption)
+                         : !project.empty()       ? project.parent_path()
+                                                  : fs::path();
+    std::vector<fs::path> out;
+    auto add = [&](const fs::path &p) {
+        fs::path n = p.lexically_normal();
+        for (const fs::path &o : out) {
+            if (o == n) return;
+        }
+        out.push_back(n);
+    };
+    fs::path w(written);
+    if (w.is_absolute()) {
+        if (!workspace.empty()) add(workspace / w.relative_path());
+        add(w);
+        return out;
+    }
+    add(dir / w);  // as the importer's path is written (what locations show)
+    if (!project.empty()) add(project / w);
+    if (!workspace.empty()) add(workspace / w);
+    return out;
+}
+
+// The first of the candidates for `written` that reads, its text in `text`;
+// nothing with every place looked and its reason in `looked`.
+std::optional<fs::path> FindImport(const std::string &written, const fs::path &dir,
+                                   const std::string &workspace, std::string &text,
+                                   std::string &looked) {
+    for (const fs::path &c : ImportCandidates(written, dir, workspace)) {
+        std::string reason;
+        if (std::optional<std::string> t = ReadWithReason(c, reason)) {
+            text = std::move(*t);
+            return c;
+        }
+        std::error_code ec;
+        looked += (looked.empty() ? "" : "; ") + fs::absolute(c, ec).lexically_normal().string() +
+                  " (" + reason + ")";
+    }
+    return std::nullopt;
+}
+
+// The key of an import in Unit::imports: its alias, or for `import "f.cga"`
+// the quoted path (never a name, so never found by a qualified lookup).
+std::string ImportKey(const lang::Decl &d) {
+    return d.name.empty() ? "\"" + d.text + "\"" : d.name;
+}
+
+// Which namespace a declaration's name lives in, for style redefinitions:
+// attrs and consts share one; functions and rules go by name and arity.
+std::string RedefinitionKey(const lang::Decl &d) {
+    switch (d.kind) {
+    case lang::Decl::Kind::Attr:
+    case lang::Decl::Kind::Const: return "a:" + d.name;
+    case lang::Decl::Kind::Function: return "f:" + d.name + "/" + std::to_string(d.params.size());
+    case lang::Decl::Kind::Rule: return "r:" + d.name + "/" + std::to_string(d.params.size());
+    default: return "";
+    }
+}
+
+}  // namespace
+
+std::vector<CAnnotation> Annotations(const std::vector<lang::Annotation> &written) {
+    std::vector<CAnnotation> out;
+    for (const lang::Annotation &a : written) {
+        CAnnotation c{a.name, {}, a.loc};
+        for (const lang::AnnotationArg &arg : a.args) {
+            const Expr &e = *arg.value;
+            Value v;
+            if (e.kind == Expr::Kind::Number) {
+                v = e.number;
+            } else if (e.kind == Expr::Kind::Bool) {
+                v = e.boolean;
+            } else if (e.kind == Expr::Kind::String || e.kind == Expr::Kind::Name) {
+                v = e.text;
+            } else if (e.kind == Expr::Kind::Unary && e.unaryOp == lang::UnaryOp::Neg &&
+                       e.lhs->kind == Expr::Kind::Number) {
+                v = -e.lhs->number;
+            } else {
+                v = lang::Print(e);
+            }
+            if (!arg.occurrence.empty()) v = lang::Print(e) + "^" + arg.occurrence;
+            c.args.emplace_back(arg.key, std::move(v));
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+// The declarations of `module` in force for `style`: the default section's,
+// each replaced by the same-named declaration of the style or of a style it
+// extends (the nearest wins), declarations new in a style added at the end.
+// Reports an unknown style (at `at`) and cycles of `extends`.
+std::vector<const lang::Decl *> ActiveDecls(const lang::Module &module, const std::string &style,
+                                            const FileLoc &at, base::DiagnosticSink &sink) {
+    std::map<std::string, const lang::Decl *> styles;
+    for (const lang::Decl &d : module.decls) {
+        if (d.kind == lang::Decl::Kind::Style) styles.emplace(d.name, &d);
+    }
+    std::vector<std::string> chain;  // the selected style first
+    std::string s = style == "Default" ? "" : style;
+    while (!s.empty()) {
+        auto it = styles.find(s);
+        if (it == styles.end()) {
+            std::string known;
+            for (const auto &[name, d] : styles) known += (known.empty() ? "" : ", ") + name;
+            sink.Error(chain.empty() ? at : styles[chain.back()]->loc,
+                       "no style '" + s + "' in " + module.path +
+                           (known.empty() ? " (it has none)" : " (styles: " + known + ")"));
+            break;
+        }
+        if (std::find(chain.begin(), chain.end(), s) != chain.end()) {
+            sink.Error(it->second->loc, "style '" + s + "' extends itself");
+            break;
+        }
+        chain.push_back(s);
+        s = it->second->text;
+    }
+    std::vector<const lang::Decl *> out;
+    std::map<std::string, size_t> index;  // redefinition key -> position in out
+    auto take = [&](const std::string &section) {
+        std::set<std::string> seen;  // twice in one section: both kept, reported later
+        for (const lang::Decl &d : module.decls) {
+            if (d.style != section || d.kind == lang::Decl::Kind::Style) continue;
+            std::string key = RedefinitionKey(d);
+            auto it = key.empty() ? index.end() : index.find(key);
+            if (it != index.end() && seen.insert(key).second && !section.empty()) {
+                out[it->second] = &d;
+                continue;
+            }
+            seen.insert(key);
+            if (!key.empty()) index[key] = out.size();
+            out.push_back(&d);
+        }
+    };
+    take("");
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) take(*it);
+    return out;
+}
+
+int32_t Compiler::LoadUnit(const lang::Module &module, const std::string &prefix, int depth,
+                           const std::string &style) {
+    int32_t id = static_cast<int32_t>(units_.size());
+    Unit unit;
+    unit.module = &module;
+    unit.prefix = prefix;
+    unit.dir = fs::path(module.path).parent_path();
+    unit.style = style == "Default" ? "" : style;
+    unit.decls =
+        ActiveDecls(module, style, FileLoc{base::InternFileName(module.path), 0, 0}, sink_);
+    units_.push_back(std::move(unit));
+    for (const lang::Decl &d : module.decls) {
+        if (d.kind == lang::Decl::Kind::Import) LoadImport(d, id, depth);
+    }
+    return id;
+}
+
+void Compiler::LoadImport(const lang::Decl &d, int32_t id, int depth) {
+    std::string key = ImportKey(d);
+    if (units_[id].imports.count(key)) {
+        sink_.Error(d.loc, d.name.empty()
+                               ? "'" + d.text + "' is already imported in this file"
+                               : "import alias '" + d.name + "' is already used in this file");
+        return;
+    }
+    std::string text, looked;
+    std::optional<fs::path> found =
+        FindImport(d.text, units_[id].dir, options_.workspace, text, looked);
+    if (!found) {
+        sink_.Error(d.loc, "cannot read imported file '" + d.text + "': looked in " + looked);
+        return;
+    }
+    fs::path path = *found;
+    std::string canonical = fs::weakly_canonical(path).string();
+    if (depth > 16 || loading_.count(canonical)) {
+        sink_.Error(d.loc, "import of '" + d.text + "' forms a cycle");
+        return;
+    }
+    program_.sourceHash = base::HashCombine(program_.sourceHash, base::HashString(text));
+    lang::Module parsed = lang::ParseRecovering(text, path.string(), sink_);
+    if (!parsed.complete) {
+        CheckImportsExist(parsed);
+        return;
+    }
+    // The importer's style reaches the import when the import has it (and
+    // the import statement lists it, if it lists styles).
+    auto hasStyle = [&](const std::string &st) {
+        for (const lang::Decl &x : parsed.decls) {
+            if (x.kind == lang::Decl::Kind::Style && x.name == st) return true;
+        }
+        return st == "Default";
+    };
+    for (const std::string &st : d.styles) {
+        if (!hasStyle(st)) sink_.Error(d.loc, "'" + d.text + "' has no style '" + st + "'");
+    }
+    const std::string &own = units_[id].style;
+    bool listed =
+        d.styles.empty() || std::find(d.styles.begin(), d.styles.end(), own) != d.styles.end();
+    std::string style = !own.empty() && listed && hasStyle(own) ? own : "";
+    imported_.push_back(std::make_unique<lang::Module>(std::move(parsed)));
+    loading_.insert(canonical);
+    std::string prefix = units_[id].prefix + (d.name.empty() ? "" : d.name + ".");
+    int32_t child = LoadUnit(*imported_.back(), prefix, depth + 1, style);
+    loading_.erase(canonical);
+    units_[id].imports[key] = child;
+    if (d.name.empty()) units_[id].unprefixed.push_back(child);
+    Unit &c = units_[child];
+    c.protectAll = d.overrideParens && d.overrides.empty();
+    for (const lang::ImportOverride &o : d.overrides) {
+        // Overridden attrs are protected too: the override sets their value.
+        c.protectedAttrs.insert(o.name);
+    }
+}
+
+// For a file that did not parse: its imports must still exist.
+void Compiler::CheckImportsExist(const lang::Module &module) {
+    fs::path dir = fs::path(module.path).parent_path();
+    for (const lang::Decl &d : module.decls) {
+        if (d.kind != lang::Decl::Kind::Import) continue;
+        std::string text, looked;
+        bool found = FindImport(d.text, dir, options_.workspace, text, looked).has_value();
+        if (!found) {
+            sink_.Error(d.loc, "cannot read imported file '" + d.text + "': looked in " + looked);
+        }
+    }
+}
+
+// `imp.Rule -->` in unit u: the unit of `imp` (nested `a.b.Rule` too), with
+// `name` set to the rule's own name; nothing (reported) without such import.
+std::optional<int32_t> Compiler::QualifiedTarget(const lang::Decl &d, int32_t u,
+                                                 std::string &name) {
+    name = d.name;
+    int32_t target = u;
+    for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.')) {
+        auto it = units_[target].imports.find(name.substr(0, dot));
+        if (it == units_[target].imports.end()) {
+            sink_.Error(d.loc, "rule '" + d.name + "': no import named '" + name.substr(0, dot) +
+                                   "' (a qualified rule redefines a rule of an import)");
+            return std::nullopt;
+        }
+        target = it->second;
+        name = name.substr(dot + 1);
+    }
+    return target;
+}
+
+}  // namespace coniectura::eval::compile_detail
