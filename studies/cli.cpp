@@ -57,6 +57,7 @@ struct InputOptions {
     std::string start;
     std::vector<std::string> sets;
     std::vector<std::string> assetRoots;
+    std::string style, workspace;
     int maxDepth = 1024;
     int64_t maxShapes = 2'000'000;
 };
@@ -71,6 +72,8 @@ void AddInputOptions(CLI::App &cmd, InputOptions &o) {
     cmd.add_option("--start", o.start, "start rule (default: @StartRule or the first rule)");
     cmd.add_option("--set", o.sets, "override an attr: name=value or 'name=30%: 1 else: 2'");
     cmd.add_option("--asset-root", o.assetRoots, "extra folder assets may be read from");
+    cmd.add_option("--style", o.style, "the rule file's style to evaluate (default: Default)");
+    cmd.add_option("--workspace", o.workspace, "CityEngine workspace: /Project/… imports");
     cmd.add_option("--max-depth", o.maxDepth, "rule applications on one path")
         ->check(CLI::Range(1, 100000));
     cmd.add_option("--max-shapes", o.maxShapes, "shapes in one derivation")
@@ -107,6 +110,8 @@ Study CommandStudy(const InputOptions &o, const std::string &command, base::Diag
     st.mass = o.mass;
     st.footprints = o.footprints;
     st.assetRoots = o.assetRoots;
+    st.style = o.style;
+    st.workspace = o.workspace;
     for (const std::string &set : o.sets) {
         if (std::optional<AttrSetting> a = ParseSetOption(set, sink)) st.attrs.push_back(*a);
     }
@@ -123,10 +128,13 @@ Study CommandStudy(const InputOptions &o, const std::string &command, base::Diag
     return p;
 }
 
-[[nodiscard]] int Check(const std::string &file, bool syntaxOnly) {
+[[nodiscard]] int Check(const std::string &file, bool syntaxOnly, const std::string &style,
+                        const std::string &workspace) {
     base::DiagnosticSink sink;
     eval::CompileOptions options;
     options.syntaxOnly = syntaxOnly;
+    options.style = style;
+    options.workspace = workspace;
     eval::LoadProgram(file, sink, options);
     PrintDiagnostics(sink);
     if (sink.HasErrors()) {
@@ -521,7 +529,7 @@ struct RenderArgs {
 // arguments and returns the (sub)command to test after parsing.
 
 struct FileArgs {
-    std::string file;
+    std::string file, style, workspace;
     bool syntaxOnly = false, inPlace = false, check = false;
 };
 
@@ -529,6 +537,8 @@ CLI::App *AddCheckCommand(CLI::App &app, FileArgs &a) {
     CLI::App *check = app.add_subcommand("check", "check a rule file (exit 65 on errors)");
     check->add_option("FILE", a.file, "rule file")->required();
     check->add_flag("--syntax", a.syntaxOnly, "check syntax only (operations need not be known)");
+    check->add_option("--style", a.style, "the style to check (default: Default)");
+    check->add_option("--workspace", a.workspace, "CityEngine workspace: /Project/… imports");
     return check;
 }
 
@@ -677,7 +687,8 @@ int RunCli(int argc, char **argv) {
         int code = app.exit(e);
         return code == 0 ? 0 : kExitUsage;
     }
-    if (*check) return Check(checkArgs.file, checkArgs.syntaxOnly);
+    if (*check)
+        return Check(checkArgs.file, checkArgs.syntaxOnly, checkArgs.style, checkArgs.workspace);
     if (*fmt) return Format(fmtArgs.file, fmtArgs.inPlace, fmtArgs.check);
     if (*derive) return Derive(deriveArgs);
     if (*sample) return Sample(sampleArgs, CommandLine(argc, argv));

@@ -28,6 +28,7 @@ struct AttrSpec {
     // starts one column later); diagnostics inside it are placed there.
     // Invalid: the command line (`--set name=expression`).
     base::FileLoc loc;
+    bool quoted = true;  // false: loc is the value itself (a bare TOML number)
 };
 
 // Compiles each spec against `program` (a value or a distribution; it may name

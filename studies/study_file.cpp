@@ -141,7 +141,7 @@ void ReadStudySection(const toml::table &study, Reader &r, Study &s) {
     base::DiagnosticSink &sink = r.sink_;
     r.Keys(study, "[study]",
            {"name", "title", "question", "rules", "start", "seed", "n", "threads", "chunk",
-            "asset_roots"});
+            "asset_roots", "style", "workspace"});
     r.Get(study, "name", s.name, "a string");
     r.Get(study, "title", s.title, "a string");
     r.Get(study, "question", s.question, "a string");
@@ -152,6 +152,8 @@ void ReadStudySection(const toml::table &study, Reader &r, Study &s) {
     r.Get(study, "threads", s.threads, "an integer");
     r.Get(study, "chunk", s.chunk, "an integer");
     r.Strings(study, "asset_roots", s.assetRoots);
+    r.Get(study, "style", s.style, "a style name");
+    r.Get(study, "workspace", s.workspace, "a folder path string");
     r.Range(study, "n", s.n, 1, 100'000'000);
     r.Range(study, "threads", s.threads, 0, 1024);
     r.Range(study, "chunk", s.chunk, 256, 1'048'576);
@@ -167,6 +169,7 @@ void ReadStudySection(const toml::table &study, Reader &r, Study &s) {
     }
     s.rules = Resolve(s, s.rules);
     for (std::string &a : s.assetRoots) a = Resolve(s, a);
+    s.workspace = Resolve(s, s.workspace);
 }
 
 // [shapes]: the initial shapes, one of lot, mass, footprints.
@@ -204,6 +207,7 @@ void ReadAttrs(const toml::table &attrs, Reader &r, Study &s) {
                                   "expression string");
             continue;
         }
+        a.quoted = v.is_string();
         s.attrs.push_back(std::move(a));
     }
 }

@@ -16,6 +16,7 @@ struct AttrSetting {
     std::string name;
     std::string expression;  // CGA expression text ("1.6", "30%: 1 else: 2")
     base::FileLoc loc;
+    bool quoted = true;  // loc is the opening quote of a string (not a bare number)
 };
 
 struct Study {
@@ -31,6 +32,8 @@ struct Study {
     // Initial shapes: exactly one of these.
     std::string lot, mass, footprints;
     std::vector<std::string> assetRoots;
+    std::string style;      // the rule file's style ("" the default)
+    std::string workspace;  // CityEngine workspace for `/Project/…` imports
     std::vector<AttrSetting> attrs;
     std::vector<std::string> require;
     std::vector<base::FileLoc> requireLocs;  // where each condition's text starts

@@ -152,6 +152,8 @@ std::optional<Prepared> PrepareStudy(Study study, base::DiagnosticSink &sink) {
     p.study = std::move(study);
     eval::CompileOptions co;
     co.assetRoots = p.study.assetRoots;
+    co.style = p.study.style;
+    co.workspace = p.study.workspace;
     std::optional<eval::Program> program = eval::LoadProgram(p.study.rules, sink, co);
     if (!program) return std::nullopt;
     p.program = std::move(*program);
@@ -164,7 +166,8 @@ std::optional<Prepared> PrepareStudy(Study study, base::DiagnosticSink &sink) {
         p.study.lot, p.study.mass, p.study.footprints, {base::InternFileName(studyPath), 0, 0}};
     std::optional<std::vector<eval::InitialShape>> shapes = MakeInitialShapes(spec, sink);
     std::vector<AttrSpec> attrs;
-    for (const AttrSetting &a : p.study.attrs) attrs.push_back({a.name, a.expression, a.loc});
+    for (const AttrSetting &a : p.study.attrs)
+        attrs.push_back({a.name, a.expression, a.loc, a.quoted});
     std::optional<std::vector<eval::AttrOverride>> overrides =
         CompileOverrides(attrs, p.program, sink);
     if (!shapes || !overrides) return std::nullopt;

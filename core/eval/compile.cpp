@@ -585,6 +585,11 @@ void Compiler::CompileItem(const SuccessorItem &item, int32_t u, const Scope &sc
 std::optional<Program> Compiler::Run(const lang::Module &main) {
     program_.path = main.path;
     LoadUnit(main, "", 0, options_.style);
+    // Another style is another program (a resumed study must not mix them).
+    if (!units_[0].style.empty()) {
+        program_.sourceHash =
+            base::HashCombine(program_.sourceHash, base::HashString("style " + units_[0].style));
+    }
     // A file imported twice cites its rules once (its attrs once per alias).
     std::set<std::string> cited;
     for (const Unit &unit : units_) {

@@ -73,12 +73,15 @@ std::vector<fs::path> ImportCandidates(const std::string &written, const fs::pat
                          : !project.empty()       ? project.parent_path()
                                                   : fs::path();
     std::vector<fs::path> out;
+    // Kept as joined (the first one is the path locations show), compared
+    // normalised (and absolute) so that no place is tried twice.
+    std::vector<fs::path> seen;
     auto add = [&](const fs::path &p) {
-        fs::path n = p.lexically_normal();
-        for (const fs::path &o : out) {
-            if (o == n) return;
-        }
-        out.push_back(n);
+        std::error_code e;
+        fs::path n = fs::absolute(p, e).lexically_normal();
+        if (std::find(seen.begin(), seen.end(), n) != seen.end()) return;
+        seen.push_back(n);
+        out.push_back(p);
     };
     fs::path w(written);
     if (w.is_absolute()) {
@@ -86,7 +89,7 @@ std::vector<fs::path> ImportCandidates(const std::string &written, const fs::pat
         add(w);
         return out;
     }
-    add(dir / w);  // as the importer's path is written (what locations show)
+    add(dir / w);  // as the importer's path is written
     if (!project.empty()) add(project / w);
     if (!workspace.empty()) add(workspace / w);
     return out;
