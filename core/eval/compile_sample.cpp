@@ -81,7 +81,10 @@ std::optional<CExpr> Compiler::SampleFunction(const Expr &e, const SampleNames &
     const std::string &f = e.text;
     if (f != "count" && f != "exists" && f != "report") {
         const BuiltinSignature *b = FindBuiltin(f);
-        if (b && b->id != BuiltinId::Rand && b->id != BuiltinId::P) return std::nullopt;
+        if (b && b->id != BuiltinId::Rand && b->id != BuiltinId::P &&
+            b->id != BuiltinId::ListRandom) {
+            return std::nullopt;
+        }
         sink_.Error(e.loc, "unknown function '" + f +
                                "': evidence may use count(\"Label\"), exists(\"Key\"), "
                                "report(\"key\") and the built-in functions but rand and p");

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "core/eval/run.h"
 
@@ -47,10 +48,20 @@ Value Operator(const CExpr &e, EvalKid &&eval) {
     return BinaryOperator(e, a, b);
 }
 
-// A built-in function (e.op == ExprOp::Builtin). rand() and p() draw from
-// `rng`; without one (null) they fail.
+// The built-ins from BuiltinId::Find on (builtins_library.cpp), on their
+// evaluated arguments `args`.
+Value LibraryBuiltin(const CExpr &e, const std::vector<Value> &args, base::RandomStream *rng);
+
+// A built-in function (e.op == ExprOp::Builtin). rand(), p() and listRandom()
+// draw from `rng`; without one (null) they fail.
 template <typename EvalKid>
 Value CallBuiltin(const CExpr &e, EvalKid &&eval, base::RandomStream *rng) {
+    if (e.sub >= static_cast<uint16_t>(BuiltinId::Find)) {
+        std::vector<Value> args;
+        args.reserve(e.kids.size());
+        for (const CExpr &k : e.kids) args.push_back(eval(k));
+        return LibraryBuiltin(e, args, rng);
+    }
     auto n = [&](size_t i) { return NumberOperand(e.kids[i], eval, "argument"); };
     auto check = [&](double v) -> Value {
         if (!std::isfinite(v)) Fail(e.loc, "result is not a finite number");
@@ -126,6 +137,7 @@ Value CallBuiltin(const CExpr &e, EvalKid &&eval, base::RandomStream *rng) {
         }
         Fail(e.loc, std::string("len(): expected a string, found a ") + TypeName(v));
     }
+    default: break;  // the library's, above
     }
     Fail(e.loc, "internal error: unknown built-in");
 }

@@ -71,6 +71,7 @@ void Evaluator::BeginShape(const InitialShape &initial, uint64_t shapeSeed, Attr
 Evaluator Evaluator::Silent() const {
     Evaluator e = *this;
     e.choices_ = nullptr;
+    e.printed = nullptr;
     return e;
 }
 
@@ -197,8 +198,12 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
 }
 
 Value Evaluator::Builtin(const CExpr &e, Shape &s, const Frame &f) {
-    return CallBuiltin(
+    Value v = CallBuiltin(
         e, [&](const CExpr &k) { return Eval(k, s, f); }, &s.rng);
+    if (printed && e.sub == static_cast<uint16_t>(BuiltinId::Print)) {
+        printed->push_back(e.loc.ToString() + ": " + ToString(v));
+    }
+    return v;
 }
 
 size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
@@ -217,7 +222,9 @@ size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
 // Successors and the shape tree
 
 Derivation::Derivation(const Program &p, const DeriveOptions &o, DeriveResult &r)
-    : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {}
+    : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {
+    eval.printed = &r.printed;
+}
 
 Derivation::~Derivation() = default;
 

@@ -117,6 +117,37 @@ constexpr BuiltinSignature kBuiltins[] = {
     {"fract", BuiltinId::Fract, 1, 1, "fract(x)"},
     {"sign", BuiltinId::Sign, 1, 1, "sign(x)"},
     {"clamp", BuiltinId::Clamp, 3, 3, "clamp(x, lo, hi)"},
+    {"isinf", BuiltinId::IsInf, 1, 1, "isinf(x)"},
+    {"find", BuiltinId::Find, 3, 3, "find(string, match, n)"},
+    {"findFirst", BuiltinId::FindFirst, 2, 2, "findFirst(string, match)"},
+    {"findLast", BuiltinId::FindLast, 2, 2, "findLast(string, match)"},
+    {"count", BuiltinId::Count, 2, 2, "count(string, match)"},
+    {"replace", BuiltinId::Replace, 3, 3, "replace(string, old, new)"},
+    {"substring", BuiltinId::Substring, 3, 3, "substring(string, start, end)"},
+    {"getPrefix", BuiltinId::GetPrefix, 2, 2, "getPrefix(string, match)"},
+    {"getSuffix", BuiltinId::GetSuffix, 2, 2, "getSuffix(string, match)"},
+    {"getRange", BuiltinId::GetRange, 3, 3, "getRange(string, prefix, suffix)"},
+    {"print", BuiltinId::Print, 1, 1, "print(value)"},
+    {"listItem", BuiltinId::ListItem, 2, 2, "listItem(list, index)"},
+    {"listSize", BuiltinId::ListSize, 1, 1, "listSize(list)"},
+    {"listRandom", BuiltinId::ListRandom, 1, 1, "listRandom(list)"},
+    {"listIndex", BuiltinId::ListIndex, 2, 2, "listIndex(list, item)"},
+    {"listRange", BuiltinId::ListRange, 3, 3, "listRange(list, from, to)"},
+    {"listClean", BuiltinId::ListClean, 1, 1, "listClean(list)"},
+    {"listAdd", BuiltinId::ListAdd, 2, 2, "listAdd(list, item)"},
+    {"listRemove", BuiltinId::ListRemove, 2, 2, "listRemove(list, item)"},
+    {"listRemoveAll", BuiltinId::ListRemoveAll, 2, 2, "listRemoveAll(list, item)"},
+    {"listRetainAll", BuiltinId::ListRetainAll, 2, 2, "listRetainAll(list, item)"},
+    {"listFirst", BuiltinId::ListFirst, 1, 1, "listFirst(list)"},
+    {"listLast", BuiltinId::ListLast, 1, 1, "listLast(list)"},
+    {"listCount", BuiltinId::ListCount, 2, 2, "listCount(list, item)"},
+    {"listTerminate", BuiltinId::ListTerminate, 1, 1, "listTerminate(list)"},
+    {"colorRGBToHex", BuiltinId::ColorRGBToHex, 3, 3, "colorRGBToHex(r, g, b)"},
+    {"colorHSVToHex", BuiltinId::ColorHSVToHex, 3, 3, "colorHSVToHex(h, s, v)"},
+    {"colorHexToH", BuiltinId::ColorHexToH, 1, 1, "colorHexToH(\"#rrggbb\")"},
+    {"colorHexToS", BuiltinId::ColorHexToS, 1, 1, "colorHexToS(\"#rrggbb\")"},
+    {"colorHexToV", BuiltinId::ColorHexToV, 1, 1, "colorHexToV(\"#rrggbb\")"},
+    {"colorRamp", BuiltinId::ColorRamp, 2, 2, "colorRamp(ramp, value)"},
 };
 
 struct ShapeAttrName {
@@ -152,6 +183,13 @@ const BuiltinSignature *FindBuiltin(std::string_view name) {
         if (b.name == name) return &b;
     }
     return nullptr;
+}
+
+const char *BuiltinName(BuiltinId id) {
+    for (const BuiltinSignature &b : kBuiltins) {
+        if (b.id == id) return b.name.data();  // string literals: terminated
+    }
+    return "built-in";
 }
 
 std::optional<ShapeAttrId> FindShapeAttr(std::string_view name) {

@@ -145,6 +145,8 @@ struct BuiltinSignature {
 [[nodiscard]] const OpSignature *FindOp(std::string_view name);
 [[nodiscard]] const BuiltinSignature *FindBuiltin(std::string_view name);
 [[nodiscard]] std::optional<ShapeAttrId> FindShapeAttr(std::string_view name);
+// The name a built-in is called by ("listItem").
+[[nodiscard]] const char *BuiltinName(BuiltinId id);
 // CGA operations Coniectura parses but does not evaluate yet.
 bool IsUnsupportedOp(std::string_view name);
 // "1 argument", "2 or 3 arguments", "0 to 3 arguments".

@@ -206,6 +206,10 @@ class Evaluator {
     void LeaveRule() { --depth_; }
     uint64_t shapeSeed() const { return shapeSeed_; }
 
+    // Where print() used as a function writes (the derivation's; null in the
+    // measure pass, which evaluates again what the derivation prints).
+    std::vector<std::string> *printed = nullptr;
+
   private:
     Value Builtin(const CExpr &e, Shape &s, const Frame &f);
     Value ShapeAttr(ShapeAttrId id, const Shape &s);
