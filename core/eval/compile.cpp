@@ -392,7 +392,7 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
         }
     }
     // Zero-argument functions may drop their parentheses (`rand`).
-    if (FindBuiltin(name) || unit.functions.count(name)) {
+    if (FindBuiltin(name) || unit.functions.count(name) || IsShapeFunction(name)) {
         Expr call;
         call.kind = Expr::Kind::Call;
         call.loc = e.loc;
@@ -408,6 +408,10 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
 CExpr Compiler::CompileCall(const Expr &e, int32_t u, const Scope &scope) {
     if (scope.sample) {
         if (std::optional<CExpr> own = SampleFunction(e, *scope.sample)) return std::move(*own);
+    }
+    if (std::optional<CExpr> g = CompileShapeFunction(
+            e, sink_, [&](const Expr &a) { return CompileExpr(a, u, scope); })) {
+        return std::move(*g);
     }
     CExpr out;
     out.loc = e.loc;

@@ -5,6 +5,7 @@
 // samples (compile_sample.cpp). The public entry points are in compile.h.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -49,6 +50,13 @@ struct Scope {
     std::string owner;
     const SampleNames *sample = nullptr;  // a condition on a derived sample
 };
+
+// A geometry function (`geometry.area(top)`, compile_shape.cpp): the
+// expression, with the errors of its arguments reported; nullopt when `e`
+// names none. `compile` compiles a float argument.
+std::optional<CExpr> CompileShapeFunction(const Expr &e, base::DiagnosticSink &sink,
+                                          const std::function<CExpr(const Expr &)> &compile);
+bool IsShapeFunction(std::string_view name);
 
 class Compiler {
   public:

@@ -128,17 +128,19 @@ Value Evaluator::ShapeAttr(ShapeAttrId id, const Shape &s) {
     case ShapeAttrId::ScopeTx: return sc.origin.x;
     case ShapeAttrId::ScopeTy: return sc.origin.y;
     case ShapeAttrId::ScopeTz: return sc.origin.z;
-    case ShapeAttrId::ScopeRx:
-    case ShapeAttrId::ScopeRy:
-    case ShapeAttrId::ScopeRz: {
-        // Euler angles (degrees) of the scope axes, rotation order x, y, z.
-        const glm::dmat3 &m = sc.axes;
-        double ry = std::asin(std::clamp(m[2][0], -1.0, 1.0));
-        double rx = std::atan2(-m[2][1], m[2][2]);
-        double rz = std::atan2(-m[1][0], m[0][0]);
-        double v = id == ShapeAttrId::ScopeRx ? rx : id == ShapeAttrId::ScopeRy ? ry : rz;
-        return v / kDegrees;
-    }
+    case ShapeAttrId::ScopeRx: return EulerDegrees(sc.axes).x;
+    case ShapeAttrId::ScopeRy: return EulerDegrees(sc.axes).y;
+    case ShapeAttrId::ScopeRz: return EulerDegrees(sc.axes).z;
+    case ShapeAttrId::ScopeElevation: return sc.origin.y;
+    case ShapeAttrId::InitialShapeStartRule:
+        return opt_.startRule.empty() ? prog_.startRule : opt_.startRule;
+    case ShapeAttrId::OriginPx: return initial_->scope.origin.x;
+    case ShapeAttrId::OriginPy: return initial_->scope.origin.y;
+    case ShapeAttrId::OriginPz: return initial_->scope.origin.z;
+    case ShapeAttrId::OriginOx: return EulerDegrees(initial_->scope.axes).x;
+    case ShapeAttrId::OriginOy: return EulerDegrees(initial_->scope.axes).y;
+    case ShapeAttrId::OriginOz: return EulerDegrees(initial_->scope.axes).z;
+    case ShapeAttrId::CompSel: return std::string(s.compSel);
     case ShapeAttrId::SplitIndex: return static_cast<double>(s.splitIndex);
     case ShapeAttrId::SplitTotal: return static_cast<double>(s.splitTotal);
     case ShapeAttrId::CompIndex: return static_cast<double>(s.compIndex);
@@ -150,8 +152,16 @@ Value Evaluator::ShapeAttr(ShapeAttrId id, const Shape &s) {
     case ShapeAttrId::ColorG: return static_cast<double>(s.color.g);
     case ShapeAttrId::ColorB: return static_cast<double>(s.color.b);
     case ShapeAttrId::ColorA: return static_cast<double>(s.color.a);
+    default: break;  // the geometry functions, in Eval
     }
     return 0.0;
+}
+
+glm::dvec3 EulerDegrees(const glm::dmat3 &m) {
+    double ry = std::asin(std::clamp(m[2][0], -1.0, 1.0));
+    double rx = std::atan2(-m[2][1], m[2][2]);
+    double rz = std::atan2(-m[1][0], m[0][0]);
+    return glm::dvec3(rx, ry, rz) / kDegrees;
 }
 
 Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
@@ -160,7 +170,14 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
     case ExprOp::Param: return f.params[e.index];
     case ExprOp::Attr:
     case ExprOp::Const: return AttrValue(e.index, s);
-    case ExprOp::ShapeAttr: return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
+    case ExprOp::ShapeAttr: {
+        if (e.sub < static_cast<uint16_t>(ShapeAttrId::GeometryAreaOf)) {
+            return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
+        }
+        std::vector<double> args;
+        for (const CExpr &k : e.kids) args.push_back(Num(k, s, f, "argument"));
+        return GeometryFunction(e, args, s);
+    }
     case ExprOp::Builtin: return Builtin(e, s, f);
     case ExprOp::Call: {
         const CFunction &fn = prog_.functions[e.index];

@@ -128,6 +128,7 @@ enum class CompSelector : uint8_t {
 struct CompPart {
     CompSelector selector = CompSelector::All;
     int32_t faceIndex = -1;  // Index selector
+    std::string_view name;   // as written (comp.sel); empty for a face index
     bool merged = false;     // `=`: one shape for all selected faces
     int32_t body = -1;
     FileLoc loc;
@@ -167,6 +168,7 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
                 for (const auto &[name, sel] : kSelectors) {
                     if (p.key->text == name) {
                         part.selector = sel;
+                        part.name = name;
                         known = true;
                     }
                 }
@@ -238,6 +240,7 @@ void RunComp(const CItem &item, Shape &cur, OpEnv &env) {
             s.geometry = std::move(g);
             s.compIndex = index;
             s.compTotal = total;
+            s.compSel = part.name;
             s.rng = CompPartStream(cur.rng, p, index);
             env.tree.RunPart(item.bodies[part.body], s, env.frame, env.ctx);
         };

@@ -75,6 +75,30 @@ enum class ShapeAttrId : uint16_t {
     ColorG,
     ColorB,
     ColorA,
+    ScopeElevation,
+    InitialShapeStartRule,
+    OriginPx,
+    OriginPy,
+    OriginPz,
+    OriginOx,
+    OriginOy,
+    OriginOz,
+    CompSel,
+    // Geometry functions (builtins_shape.cpp): index, a selector (-1: none);
+    // kids, float arguments (tolerances).
+    GeometryAreaOf,
+    GeometryAngle,
+    GeometryIsRectangular,
+    GeometryIsPlanar,
+    GeometryIsConcave,
+    GeometryIsClosedSurface,
+    GeometryNVertices,
+    GeometryNEdges,
+    GeometryNFaces,
+    GeometryNHoles,
+    GeometryHeight,
+    GeometryVolume,
+    GeometryBoundaryLength,
 };
 
 enum class BuiltinId : uint16_t {

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -85,6 +86,7 @@ struct Shape {
     int32_t asset = -1;
     base::RandomStream rng;
     int32_t splitIndex = 0, splitTotal = 0, compIndex = 0, compTotal = 0;
+    std::string_view compSel;  // the selector of the comp part it is ("front"), or empty
     std::shared_ptr<const AttrSets> sets;         // set(attr, v), inherited by successors
     Scope parentScope;                            // for center()
     std::shared_ptr<const Connections> connects;  // declared above, inherited
@@ -162,6 +164,13 @@ inline bool AsBool(const Value &v, const FileLoc &loc, const char *what) {
 }
 
 constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+
+// Euler angles (degrees) of the frame `axes`, rotation order x, y, z.
+glm::dvec3 EulerDegrees(const glm::dmat3 &axes);
+
+// A geometry function (ExprOp::ShapeAttr from ShapeAttrId::GeometryAreaOf on)
+// of shape `s`, with its float arguments `args` (builtins_shape.cpp).
+Value GeometryFunction(const CExpr &e, const std::vector<double> &args, const Shape &s);
 
 // The shape's geometry re-expressed in a new frame `axes`, with the scope
 // fitted tightly around it (alignScopeToAxes, split's adjust).
