@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "tests/eval/eval_test_util.h"
 
@@ -174,6 +176,72 @@ TEST(StringListBuiltins, ListRandomIsTheShapesStream) {
     // 25..75 is over 4 sd (false-failure rate below 1e-4 per item).
     for (const auto &[item, n] : seen) EXPECT_TRUE(n > 25 && n < 75) << item << " " << n;
     EXPECT_EQ(S(R"(listRandom(""))"), "");
+}
+
+// rand and p draw from each shape's own counter-based stream: 4,000 parts of
+// one split, each a rule call with a stream keyed by its element key.
+struct Draws {
+    std::vector<double> values;
+    explicit Draws(const std::string &expr, uint64_t seed = 7) {
+        Program p =
+            Compile("Lot --> split(x){ ~1: Part }*\nPart --> report(\"v\", " + expr + ")\n");
+        DeriveOptions o;
+        o.seed = seed;
+        DeriveResult r = Interpreter(p).Derive({testing::Lot(4000, 1)}, o);
+        EXPECT_TRUE(r.ok) << r.failure.ToString();
+        for (const ReportValue &v : r.reports) {
+            values.push_back(std::holds_alternative<bool>(v.value) ? std::get<bool>(v.value)
+                                                                   : std::get<double>(v.value));
+        }
+    }
+    double Mean() const {
+        double sum = 0;
+        for (double v : values) sum += v;
+        return sum / values.size();
+    }
+    double Variance() const {
+        double m = Mean(), sum = 0;
+        for (double v : values) sum += (v - m) * (v - m);
+        return sum / (values.size() - 1);
+    }
+};
+
+TEST(RandomBuiltins, RandIsUniformOnTheShapesStream) {
+    Draws d("rand(2, 6)");
+    ASSERT_EQ(d.values.size(), 4000u);
+    for (double v : d.values) ASSERT_TRUE(v >= 2 && v <= 6) << v;
+    // U(2, 6): mean 4, variance 16/12. The mean's sd is sqrt(4/3 / 4000) =
+    // 0.0183 and the variance's sqrt((256/80 - 16/9) / 4000) = 0.0189; 5 sd
+    // each (false-failure rate below 1e-6).
+    EXPECT_NEAR(d.Mean(), 4, 5 * 0.0183);
+    EXPECT_NEAR(d.Variance(), 16.0 / 12, 5 * 0.0189);
+    Draws one("rand(3)");  // [0, 3]
+    EXPECT_NEAR(one.Mean(), 1.5, 5 * std::sqrt(9.0 / 12 / 4000));
+    Draws unit("rand");  // [0, 1), parentheses dropped
+    EXPECT_NEAR(unit.Mean(), 0.5, 5 * std::sqrt(1.0 / 12 / 4000));
+}
+
+TEST(RandomBuiltins, PIsABernoulliDraw) {
+    Draws d("p(0.3)");
+    // sd of the frequency: sqrt(0.3 * 0.7 / 4000) = 0.00725; 5 sd.
+    EXPECT_NEAR(d.Mean(), 0.3, 5 * 0.00725);
+    EXPECT_EQ(Draws("p(0)").Mean(), 0);
+    EXPECT_EQ(Draws("p(1)").Mean(), 1);
+    EXPECT_EQ(Draws("p(-2)").Mean(), 0);
+}
+
+TEST(RandomBuiltins, DrawsAreReproducibleAndIndependentOfEachOther) {
+    Draws a("rand(0, 1)", 11), b("rand(0, 1)", 11), c("rand(0, 1)", 12);
+    EXPECT_EQ(a.values, b.values);  // the same seed: the same draws
+    EXPECT_NE(a.values, c.values);
+    // Consecutive parts are uncorrelated: lag-1 correlation within 5 sd of 0
+    // (sd 1/sqrt(4000) = 0.0158).
+    double m = a.Mean(), num = 0;
+    for (size_t i = 1; i < a.values.size(); ++i) num += (a.values[i] - m) * (a.values[i - 1] - m);
+    EXPECT_NEAR(num / (a.values.size() - 1) / a.Variance(), 0, 5 * 0.0158);
+    // A second draw of the same shape is a new value, the first stays put.
+    Draws two("rand(0, 1) - rand(0, 1)", 11);
+    EXPECT_NE(two.values[0], 0);
 }
 
 TEST(ColorBuiltins, HexConversions) {
