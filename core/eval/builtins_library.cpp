@@ -283,6 +283,9 @@ std::string ColorRamp(const Args &a) {
 
 Value LibraryBuiltin(const CExpr &e, const std::vector<Value> &v, base::RandomStream *rng) {
     auto id = static_cast<BuiltinId>(e.sub);
+    if (id >= BuiltinId::Size || (id == BuiltinId::FindFirst && v.size() == 1)) {
+        return ArrayBuiltin(id, e, v);
+    }
     Args a{e, v, BuiltinName(id)};
     switch (id) {
     case BuiltinId::Find: return Index(FindNth(a.Str(0), a.Str(1), a.Int(2)));

@@ -283,7 +283,8 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
     CExpr out;
     out.loc = e.loc;
     if (scope.sample && (e.kind == Expr::Kind::Stochastic || e.kind == Expr::Kind::Case ||
-                         e.kind == Expr::Kind::Array || e.kind == Expr::Kind::Index)) {
+                         e.kind == Expr::Kind::Array || e.kind == Expr::Kind::Index ||
+                         e.kind == Expr::Kind::Range)) {
         sink_.Error(e.loc, "evidence cannot use stochastic, case or array expressions");
         return out;
     }
@@ -306,6 +307,7 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
                         "or a split size");
             break;
         }
+        if (e.elementwise) out.sub = static_cast<uint16_t>(out.op), out.op = ExprOp::Elementwise;
         return out;
     case Expr::Kind::Binary: {
         static constexpr ExprOp kOps[] = {
@@ -314,13 +316,19 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
         out.op = kOps[static_cast<int>(e.binaryOp)];
         out.kids.push_back(CompileExpr(*e.lhs, u, scope));
         out.kids.push_back(CompileExpr(*e.rhs, u, scope));
+        if (e.elementwise) out.sub = static_cast<uint16_t>(out.op), out.op = ExprOp::Elementwise;
         return out;
     }
     case Expr::Kind::Array:
     case Expr::Kind::Index:
-        sink_.Error(e.loc,
-                    "arrays are parsed but not evaluated yet; "
-                    "'coniectura check --syntax' accepts them");
+        out.op = e.kind == Expr::Kind::Array ? ExprOp::ArrayLiteral : ExprOp::Index;
+        out.index = e.arrayColumns;
+        if (e.lhs) out.kids.push_back(CompileExpr(*e.lhs, u, scope));
+        for (const auto &a : e.args) out.kids.push_back(CompileExpr(*a, u, scope));
+        return out;
+    case Expr::Kind::Range:
+        out.op = ExprOp::Range;
+        for (const auto &a : e.args) out.kids.push_back(CompileExpr(*a, u, scope));
         return out;
     case Expr::Kind::Stochastic: {
         out.op = ExprOp::Stochastic;

@@ -12,6 +12,12 @@ Value BinaryOperator(const CExpr &e, const Value &a, const Value &b) {
     }
     if (e.op == ExprOp::Eq) return a == b;
     if (e.op == ExprOp::Ne) return a != b;
+    if (a.index() == 3 || b.index() == 3) {
+        if (e.op >= ExprOp::Lt && e.op <= ExprOp::Ge) return ArrayComparison(e, a, b);
+        Fail(e.loc, std::string("operator: expected two floats, found a ") + TypeName(a) +
+                        " and a " + TypeName(b) +
+                        " (element-wise operators on arrays have a leading dot: .+ .- .* ./)");
+    }
     if (!x || !y) {
         if (a.index() == 2 && b.index() == 2) {
             const std::string &p = std::get<2>(a), &q = std::get<2>(b);

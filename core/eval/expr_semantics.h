@@ -25,6 +25,18 @@ double NumberOperand(const CExpr &e, EvalKid &eval, const char *what) {
     return AsNumber(eval(e), e.loc, what);
 }
 
+// Arrays (builtins_array.cpp). ArrayLiteral: e.op == ExprOp::ArrayLiteral on its
+// evaluated elements; RangeArray: the colon operator; IndexArray: `a[i]` or
+// `a[i, j]`; ArrayComparison: <, <=, >, >= on two arrays; Elementwise: e.sub's
+// operator on each element (b null: a unary one); ArrayBuiltin: the array
+// functions (size, nRows, nColumns, transpose, sum, findFirst(bool[]), …).
+Value ArrayLiteral(const CExpr &e, std::vector<Value> items);
+Value RangeArray(const CExpr &e, double from, double step, double to);
+Value IndexArray(const CExpr &e, const Value &array, const std::vector<Value> &index);
+Value ArrayComparison(const CExpr &e, const Value &a, const Value &b);
+Value Elementwise(const CExpr &e, const Value &a, const Value *b);
+Value ArrayBuiltin(BuiltinId id, const CExpr &e, const std::vector<Value> &args);
+
 // `a op b` for the binary operators of e.op but && and || (which short-circuit):
 // arithmetic on floats, `+` joining strings, comparisons of floats or strings.
 Value BinaryOperator(const CExpr &e, const Value &a, const Value &b);
@@ -40,6 +52,25 @@ Value Operator(const CExpr &e, EvalKid &&eval) {
         return AsBool(eval(e.kids[0]), e.loc, "'&&'") && AsBool(eval(e.kids[1]), e.loc, "'&&'");
     case ExprOp::Or:
         return AsBool(eval(e.kids[0]), e.loc, "'||'") || AsBool(eval(e.kids[1]), e.loc, "'||'");
+    case ExprOp::ArrayLiteral:
+    case ExprOp::Index: {
+        std::vector<Value> items;
+        for (size_t i = e.op == ExprOp::Index; i < e.kids.size(); ++i)
+            items.push_back(eval(e.kids[i]));
+        if (e.op == ExprOp::ArrayLiteral) return ArrayLiteral(e, std::move(items));
+        return IndexArray(e, eval(e.kids[0]), items);
+    }
+    case ExprOp::Range: {
+        double from = NumberOperand(e.kids[0], eval, "colon operator");
+        double step = e.kids.size() == 3 ? NumberOperand(e.kids[1], eval, "colon operator") : 1;
+        return RangeArray(e, from, step, NumberOperand(e.kids.back(), eval, "colon operator"));
+    }
+    case ExprOp::Elementwise: {
+        Value a = eval(e.kids[0]);
+        if (e.kids.size() == 1) return Elementwise(e, a, nullptr);
+        Value b = eval(e.kids[1]);
+        return Elementwise(e, a, &b);
+    }
     default: break;
     }
     if (e.op < ExprOp::Add || e.op > ExprOp::Ge) Fail(e.loc, "internal error: unknown operator");

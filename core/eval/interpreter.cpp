@@ -393,7 +393,7 @@ void Derivation::DeriveShape(const InitialShape &initial, int index, int32_t sta
         else if (v.index() == 1)
             nv.value = std::get<1>(v);
         else
-            nv.value = std::get<2>(v);
+            nv.value = ToString(v);  // strings, and arrays as written
         info.attrs.push_back(std::move(nv));
     }
     res.model.initialShapes.push_back(std::move(info));

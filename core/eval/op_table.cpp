@@ -119,7 +119,7 @@ constexpr BuiltinSignature kBuiltins[] = {
     {"clamp", BuiltinId::Clamp, 3, 3, "clamp(x, lo, hi)"},
     {"isinf", BuiltinId::IsInf, 1, 1, "isinf(x)"},
     {"find", BuiltinId::Find, 3, 3, "find(string, match, n)"},
-    {"findFirst", BuiltinId::FindFirst, 2, 2, "findFirst(string, match)"},
+    {"findFirst", BuiltinId::FindFirst, 1, 2, "findFirst(bool[]) or findFirst(string, match)"},
     {"findLast", BuiltinId::FindLast, 2, 2, "findLast(string, match)"},
     {"count", BuiltinId::Count, 2, 2, "count(string, match)"},
     {"replace", BuiltinId::Replace, 3, 3, "replace(string, old, new)"},
@@ -148,6 +148,15 @@ constexpr BuiltinSignature kBuiltins[] = {
     {"colorHexToS", BuiltinId::ColorHexToS, 1, 1, "colorHexToS(\"#rrggbb\")"},
     {"colorHexToV", BuiltinId::ColorHexToV, 1, 1, "colorHexToV(\"#rrggbb\")"},
     {"colorRamp", BuiltinId::ColorRamp, 2, 2, "colorRamp(ramp, value)"},
+    {"size", BuiltinId::Size, 1, 1, "size(array)"},
+    {"nRows", BuiltinId::NRows, 1, 1, "nRows(array)"},
+    {"nColumns", BuiltinId::NColumns, 1, 1, "nColumns(array)"},
+    {"transpose", BuiltinId::Transpose, 1, 1, "transpose(array)"},
+    {"sum", BuiltinId::Sum, 1, 1, "sum(float[])"},
+    {"floatArray", BuiltinId::FloatArray, 1, 1, "floatArray(value)"},
+    {"boolArray", BuiltinId::BoolArray, 1, 1, "boolArray(value)"},
+    {"stringArray", BuiltinId::StringArray, 1, 1, "stringArray(value)"},
+    {"splitString", BuiltinId::SplitString, 2, 2, "splitString(string, separator)"},
 };
 
 struct ShapeAttrName {

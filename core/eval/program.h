@@ -52,6 +52,11 @@ enum class ExprOp : uint8_t {
     SampleExists,  // kids: the element key from its root, each a Literal whose index is
                    // the symbol and literal the ordinal (a float): whether a leaf has it
     SampleReport,  // literal: a report key: the sum of the sample's values of it
+    // Arrays (builtins_array.cpp):
+    ArrayLiteral,  // kids: the elements, row-major; index: columns per row (0: one row)
+    Index,         // kids: the array, then one or two indices
+    Range,         // kids: from, [step,] to: the colon operator's float row
+    Elementwise,   // sub: the ExprOp applied to each element (Neg, Not, Add…); kids: 1 or 2
 };
 
 enum class ShapeAttrId : uint16_t {
@@ -163,6 +168,16 @@ enum class BuiltinId : uint16_t {
     ColorHexToS,
     ColorHexToV,
     ColorRamp,
+    // Arrays (builtins_array.cpp)
+    Size,
+    NRows,
+    NColumns,
+    Transpose,
+    Sum,
+    FloatArray,
+    BoolArray,
+    StringArray,
+    SplitString,
 };
 
 struct CExpr {

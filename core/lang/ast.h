@@ -65,6 +65,7 @@ struct Expr {
         Index,       // lhs[args[0]] or lhs[args[0], args[1]]
         Stochastic,  // stochastic, elseBody
         Case,        // cases, elseBody
+        Range,       // args: from, [step,] to (the colon operator, `[1:2:9]`, `a[0:n-1, 1]`)
     };
 
     Kind kind = Kind::Number;
@@ -77,7 +78,8 @@ struct Expr {
     BinaryOp binaryOp = BinaryOp::Add;
     ExprPtr lhs, rhs;
     std::vector<ExprPtr> args;
-    int arrayColumns = 0;  // Array: elements per row; 0 for a plain [a, b, c] row
+    int arrayColumns = 0;      // Array: elements per row; 0 for a plain [a, b, c] row
+    bool elementwise = false;  // Unary, Binary: the array operator with a leading dot (`.+`)
     std::vector<StochasticBranch<ExprPtr>> stochastic;
     std::vector<CaseBranch<ExprPtr>> cases;
     ExprPtr elseBody;

@@ -34,11 +34,14 @@ class Comparer {
         case Expr::Kind::Call:
             return Same("text", a.text, b.text) && Same("hasParens", a.hasParens, b.hasParens) &&
                    List("args", a.args, b.args, &Comparer::ExprPtrEq);
+        case Expr::Kind::Range: return List("args", a.args, b.args, &Comparer::ExprPtrEq);
         case Expr::Kind::Unary:
             return Same("unaryOp", ToString(a.unaryOp), ToString(b.unaryOp)) &&
+                   Same("elementwise", a.elementwise, b.elementwise) &&
                    Child("lhs", a.lhs, b.lhs, &Comparer::ExprEq);
         case Expr::Kind::Binary:
             return Same("binaryOp", ToString(a.binaryOp), ToString(b.binaryOp)) &&
+                   Same("elementwise", a.elementwise, b.elementwise) &&
                    Child("lhs", a.lhs, b.lhs, &Comparer::ExprEq) &&
                    Child("rhs", a.rhs, b.rhs, &Comparer::ExprEq);
         case Expr::Kind::Array:

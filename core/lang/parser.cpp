@@ -771,8 +771,12 @@ class Parser {
         int chain = 0;
         while (!panic_) {
             BinaryOp op{};
-            int prec = InfixPrecedence(Cur().kind, &op);
-            bool index = Check(K::LeftBracket);  // postfix: binds tighter than any
+            // `.+`, `.==`…: the element-wise array operators, a dot right before the operator.
+            bool dotted = Check(K::Dot) && At(pos_ + 1).loc.line == Cur().loc.line &&
+                          At(pos_ + 1).loc.col == Cur().loc.col + 1;
+            int prec = InfixPrecedence(dotted ? At(pos_ + 1).kind : Cur().kind, &op);
+            if (dotted && prec == 0) break;
+            bool index = !dotted && Check(K::LeftBracket);  // postfix: binds tighter than any
             if (!index && (prec == 0 || prec < minPrecedence)) break;
             ++chain, ++depth_;
             if (guard.TooDeep()) break;
@@ -780,9 +784,11 @@ class Parser {
                 lhs = ParseIndex(std::move(lhs));
                 continue;
             }
+            if (dotted) Advance();
             Advance();
             ExprPtr e = NewExpr(Expr::Kind::Binary, lhs->loc);
             e->binaryOp = op;
+            e->elementwise = dotted;
             e->lhs = std::move(lhs);
             e->rhs = ParseExpr(prec + 1);
             lhs = std::move(e);
@@ -849,6 +855,18 @@ class Parser {
             return e;
         }
         case K::LeftBracket: return ParseArray();
+        case K::Dot: {  // `.-a`, `.!b`: element-wise unary operators
+            const Token &next = At(pos_ + 1);
+            if (next.kind != K::Minus && next.kind != K::Plus && next.kind != K::Bang) break;
+            ExprPtr e = NewExpr(Expr::Kind::Unary, loc);
+            e->unaryOp = next.kind == K::Minus  ? UnaryOp::Neg
+                         : next.kind == K::Plus ? UnaryOp::Plus
+                                                : UnaryOp::Not;
+            e->elementwise = true;
+            Advance(), Advance();
+            e->lhs = ParseExpr(kUnaryBindingPower);
+            return e;
+        }
         case K::Minus:
         case K::Plus:
         case K::Bang:
@@ -863,8 +881,21 @@ class Parser {
             e->lhs = ParseExpr(e->unaryOp == UnaryOp::Relative ? 1 : kUnaryBindingPower);
             return e;
         }
-        default: Expected("an expression"); return NewExpr(Expr::Kind::Number, loc);
+        default: break;
         }
+        Expected("an expression");
+        return NewExpr(Expr::Kind::Number, loc);
+    }
+
+    // An element of an array or an index: an expression, or the colon
+    // operator's `from:to` or `from:step:to`.
+    ExprPtr ParseElement() {
+        ExprPtr first = ParseExpr();
+        if (panic_ || !Check(K::Colon)) return first;
+        ExprPtr e = NewExpr(Expr::Kind::Range, first->loc);
+        e->args.push_back(std::move(first));
+        while (!panic_ && e->args.size() < 3 && Match(K::Colon)) e->args.push_back(ParseExpr());
+        return e;
     }
 
     // Arguments after '(' up to and including ')'.
@@ -889,7 +920,7 @@ class Parser {
         if (Match(K::RightBracket)) return e;
         int rows = 1, columns = 0, inRow = 0;
         while (!panic_) {
-            e->args.push_back(ParseExpr());
+            e->args.push_back(ParseElement());
             ++inRow;
             if (panic_) break;
             if (Match(K::Comma)) continue;
@@ -919,8 +950,8 @@ class Parser {
         FileLoc open = Cur().loc;
         e->lhs = std::move(lhs);
         Advance();  // '['
-        e->args.push_back(ParseExpr());
-        if (!panic_ && Match(K::Comma)) e->args.push_back(ParseExpr());
+        e->args.push_back(ParseElement());
+        if (!panic_ && Match(K::Comma)) e->args.push_back(ParseElement());
         if (!panic_)
             Expect(K::RightBracket, [&] { return "']' to close the index at " + Where(open); });
         return e;

@@ -116,14 +116,14 @@ class Printer {
             Args(e.args, level);
             break;
         case Expr::Kind::Unary:
-            Word(ToString(e.unaryOp), level);
+            Word(std::string(e.elementwise ? "." : "") + ToString(e.unaryOp), level);
             PrintExpr(*e.lhs, level, Precedence(e));
             break;
         case Expr::Kind::Binary: {
             int p = Precedence(e);
             PrintExpr(*e.lhs, level, p);
             Word(" ", level);
-            Word(ToString(e.binaryOp), level);
+            Word(std::string(e.elementwise ? "." : "") + ToString(e.binaryOp), level);
             Word(" ", level);
             PrintExpr(*e.rhs, level, p + 1);
             break;
@@ -132,6 +132,12 @@ class Printer {
             Word("[", level);
             List(e.args, level, e.arrayColumns);
             Word("]", level);
+            break;
+        case Expr::Kind::Range:
+            for (size_t i = 0; i < e.args.size(); ++i) {
+                if (i > 0) Word(":", level);
+                PrintExpr(*e.args[i], level, 1);
+            }
             break;
         case Expr::Kind::Index:
             PrintExpr(*e.lhs, level, kUnaryBindingPower + 1);

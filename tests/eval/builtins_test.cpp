@@ -13,6 +13,7 @@
 namespace coniectura::eval {
 namespace {
 
+using testing::AttrError;
 using testing::Compile;
 using testing::Mass;
 
@@ -34,15 +35,6 @@ double F(const std::string &expr) {
     Value v = Attr(expr);
     EXPECT_TRUE(std::holds_alternative<double>(v)) << expr << " is a " << TypeName(v);
     return std::holds_alternative<double>(v) ? std::get<double>(v) : -999;
-}
-
-// The derivation's error: "line:col: message".
-std::string EvalError(const std::string &expr) {
-    Program p = Compile("attr v = " + expr + "\nLot --> X.\n");
-    DeriveResult r = Interpreter(p).Derive({Mass(4, 6, 8)}, {});
-    EXPECT_FALSE(r.ok);
-    return std::to_string(r.failure.loc.line) + ":" + std::to_string(r.failure.loc.col) + ": " +
-           r.failure.message;
 }
 
 // The compiler's first error: "line:col: message".
@@ -286,16 +278,16 @@ TEST(ColorBuiltins, EveryRampOfTheReference) {
 }
 
 TEST(LibraryBuiltins, WrongTypesAndValuesAreLocatedErrors) {
-    EXPECT_EQ(EvalError(R"(find("abc", 1, 0))"),
+    EXPECT_EQ(AttrError(R"(find("abc", 1, 0))"),
               "1:22: find(): argument 2: expected a string, found a float");
-    EXPECT_EQ(EvalError(R"(listItem("a;", "0"))"),
+    EXPECT_EQ(AttrError(R"(listItem("a;", "0"))"),
               "1:25: listItem(): argument 2: expected a float, found a string");
-    EXPECT_EQ(EvalError(R"(colorHexToH("red"))"),
+    EXPECT_EQ(AttrError(R"(colorHexToH("red"))"),
               "1:22: colorHexToH(): expected \"#rrggbb\" or \"#rgb\", found 'red'");
-    EXPECT_EQ(EvalError(R"(colorRamp("pink", 0.5))"),
+    EXPECT_EQ(AttrError(R"(colorRamp("pink", 0.5))"),
               "1:20: colorRamp(): unknown ramp 'pink' (expected whiteToBlack, greenToRed, "
               "yellowToRed, redToBlue, orangeToBlue, brownToBlue, spectrum)");
-    EXPECT_EQ(EvalError(R"(listItem("a;", float("nan")))"),
+    EXPECT_EQ(AttrError(R"(listItem("a;", float("nan")))"),
               "1:25: listItem(): index is not finite");
 }
 

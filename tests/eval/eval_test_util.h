@@ -40,4 +40,14 @@ inline InitialShape Mass(double w, double d, double h) {
     return s;
 }
 
+// The error of deriving `attr v = expr` on a unit mass: "line:col: message"
+// (the derivation must fail).
+inline std::string AttrError(const std::string &expr) {
+    Program p = Compile("attr v = " + expr + "\nLot --> X.\n");
+    DeriveResult r = Interpreter(p).Derive({Mass(1, 1, 1)}, {});
+    EXPECT_FALSE(r.ok);
+    return std::to_string(r.failure.loc.line) + ":" + std::to_string(r.failure.loc.col) + ": " +
+           r.failure.message;
+}
+
 }  // namespace coniectura::eval::testing

@@ -192,6 +192,39 @@ TEST(Parser, Arrays) {
     EXPECT_EQ(sum.rhs->args.size(), 2u);
 }
 
+// The colon operator in arrays and indices, and the element-wise operators.
+TEST(Parser, ArrayRangesAndElementwiseOperators) {
+    Module mr = ParseValue("[1:2:9]");
+    const Expr &range = *Value(mr).args[0];
+    EXPECT_EQ(range.kind, EK::Range);
+    EXPECT_EQ(range.args.size(), 3u);
+    Module ms = ParseValue("a[0:n - 1, 1]");
+    const Expr &slice = Value(ms);
+    ASSERT_EQ(slice.kind, EK::Index);
+    EXPECT_EQ(slice.args[0]->kind, EK::Range);
+    EXPECT_EQ(slice.args[0]->args[1]->kind, EK::Binary);
+    EXPECT_EQ(slice.args[1]->kind, EK::Number);
+    Module me = ParseValue("a .+ b .* 2 .== c");
+    const Expr &eq = Value(me);
+    ASSERT_EQ(eq.kind, EK::Binary);
+    EXPECT_EQ(eq.binaryOp, BinaryOp::Eq);
+    EXPECT_TRUE(eq.elementwise);
+    EXPECT_EQ(eq.lhs->binaryOp, BinaryOp::Add);  // precedence as without the dots
+    EXPECT_EQ(eq.lhs->rhs->binaryOp, BinaryOp::Mul);
+    EXPECT_TRUE(eq.lhs->rhs->elementwise);
+    Module mu = ParseValue(".!flags");
+    EXPECT_EQ(Value(mu).kind, EK::Unary);
+    EXPECT_TRUE(Value(mu).elementwise);
+    EXPECT_FALSE(Value(ParseValue("a + b")).elementwise);
+    for (const char *text : {"attr v = [1:5]\n", "attr v = a[0:n - 1, 1]\n",
+                             "attr v = a .+ [1, 2] .>= 3\n", "attr v = .-a .* .!b\n"}) {
+        base::DiagnosticSink sink;
+        std::optional<Module> m = Parse(text, "t.cga", sink);
+        ASSERT_TRUE(m) << sink.ToString();
+        EXPECT_EQ(Print(*m), text);
+    }
+}
+
 TEST(Parser, StochasticExpression) {
     Module m = ParseValue("60%: 1.5 20 % : 1.6 else: 1.7");
     const Expr &e = Value(m);
