@@ -281,7 +281,8 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
     CExpr out;
     out.loc = e.loc;
     if (scope.sample && (e.kind == Expr::Kind::Stochastic || e.kind == Expr::Kind::Case ||
-                         e.kind == Expr::Kind::Array || e.kind == Expr::Kind::Index)) {
+                         e.kind == Expr::Kind::Array || e.kind == Expr::Kind::Index ||
+                         e.kind == Expr::Kind::Range)) {
         sink_.Error(e.loc, "evidence cannot use stochastic, case or array expressions");
         return out;
     }
@@ -309,6 +310,7 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
                         "operation argument it is not supported yet (CGA reference: tileUV)");
             break;
         }
+        if (e.elementwise) out.sub = static_cast<uint16_t>(out.op), out.op = ExprOp::Elementwise;
         return out;
     case Expr::Kind::Binary: {
         static constexpr ExprOp kOps[] = {
@@ -317,13 +319,19 @@ CExpr Compiler::CompileExpr(const Expr &e, int32_t u, const Scope &scope) {
         out.op = kOps[static_cast<int>(e.binaryOp)];
         out.kids.push_back(CompileExpr(*e.lhs, u, scope));
         out.kids.push_back(CompileExpr(*e.rhs, u, scope));
+        if (e.elementwise) out.sub = static_cast<uint16_t>(out.op), out.op = ExprOp::Elementwise;
         return out;
     }
     case Expr::Kind::Array:
     case Expr::Kind::Index:
-        sink_.Error(e.loc,
-                    "arrays are parsed but not evaluated yet; "
-                    "'coniectura check --syntax' accepts them");
+        out.op = e.kind == Expr::Kind::Array ? ExprOp::ArrayLiteral : ExprOp::Index;
+        out.index = e.arrayColumns;
+        if (e.lhs) out.kids.push_back(CompileExpr(*e.lhs, u, scope));
+        for (const auto &a : e.args) out.kids.push_back(CompileExpr(*a, u, scope));
+        return out;
+    case Expr::Kind::Range:
+        out.op = ExprOp::Range;
+        for (const auto &a : e.args) out.kids.push_back(CompileExpr(*a, u, scope));
         return out;
     case Expr::Kind::Stochastic: {
         out.op = ExprOp::Stochastic;
@@ -396,7 +404,8 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
         }
     }
     // Zero-argument functions may drop their parentheses (`rand`).
-    if (FindBuiltin(name) || Holder(unit, &Unit::functions, name).functions.count(name)) {
+    if (FindBuiltin(name) || Holder(unit, &Unit::functions, name).functions.count(name) ||
+        IsShapeFunction(name)) {
         Expr call;
         call.kind = Expr::Kind::Call;
         call.loc = e.loc;
@@ -412,6 +421,10 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
 CExpr Compiler::CompileCall(const Expr &e, int32_t u, const Scope &scope) {
     if (scope.sample) {
         if (std::optional<CExpr> own = SampleFunction(e, *scope.sample)) return std::move(*own);
+    }
+    if (std::optional<CExpr> g = CompileShapeFunction(
+            e, sink_, [&](const Expr &a) { return CompileExpr(a, u, scope); })) {
+        return std::move(*g);
     }
     CExpr out;
     out.loc = e.loc;

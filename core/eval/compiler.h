@@ -5,6 +5,7 @@
 // samples (compile_sample.cpp). The public entry points are in compile.h.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -66,6 +67,13 @@ std::vector<CAnnotation> Annotations(const std::vector<lang::Annotation> &writte
 // default section's); an unknown style is reported at `at`.
 std::vector<const lang::Decl *> ActiveDecls(const lang::Module &module, const std::string &style,
                                             const FileLoc &at, base::DiagnosticSink &sink);
+
+// A geometry function (`geometry.area(top)`, compile_shape.cpp): the
+// expression, with the errors of its arguments reported; nullopt when `e`
+// names none. `compile` compiles a float argument.
+std::optional<CExpr> CompileShapeFunction(const Expr &e, base::DiagnosticSink &sink,
+                                          const std::function<CExpr(const Expr &)> &compile);
+bool IsShapeFunction(std::string_view name);
 
 class Compiler {
   public:

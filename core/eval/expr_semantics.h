@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "core/eval/run.h"
 
@@ -23,6 +24,18 @@ double NumberOperand(const CExpr &e, EvalKid &eval, const char *what) {
     }
     return AsNumber(eval(e), e.loc, what);
 }
+
+// Arrays (builtins_array.cpp). ArrayLiteral: e.op == ExprOp::ArrayLiteral on its
+// evaluated elements; RangeArray: the colon operator; IndexArray: `a[i]` or
+// `a[i, j]`; ArrayComparison: <, <=, >, >= on two arrays; Elementwise: e.sub's
+// operator on each element (b null: a unary one); ArrayBuiltin: the array
+// functions (size, nRows, nColumns, transpose, sum, findFirst(bool[]), …).
+Value ArrayLiteral(const CExpr &e, std::vector<Value> items);
+Value RangeArray(const CExpr &e, double from, double step, double to);
+Value IndexArray(const CExpr &e, const Value &array, const std::vector<Value> &index);
+Value ArrayComparison(const CExpr &e, const Value &a, const Value &b);
+Value Elementwise(const CExpr &e, const Value &a, const Value *b);
+Value ArrayBuiltin(BuiltinId id, const CExpr &e, const std::vector<Value> &args);
 
 // `a op b` for the binary operators of e.op but && and || (which short-circuit):
 // arithmetic on floats, `+` joining strings, comparisons of floats or strings.
@@ -39,6 +52,25 @@ Value Operator(const CExpr &e, EvalKid &&eval) {
         return AsBool(eval(e.kids[0]), e.loc, "'&&'") && AsBool(eval(e.kids[1]), e.loc, "'&&'");
     case ExprOp::Or:
         return AsBool(eval(e.kids[0]), e.loc, "'||'") || AsBool(eval(e.kids[1]), e.loc, "'||'");
+    case ExprOp::ArrayLiteral:
+    case ExprOp::Index: {
+        std::vector<Value> items;
+        for (size_t i = e.op == ExprOp::Index; i < e.kids.size(); ++i)
+            items.push_back(eval(e.kids[i]));
+        if (e.op == ExprOp::ArrayLiteral) return ArrayLiteral(e, std::move(items));
+        return IndexArray(e, eval(e.kids[0]), items);
+    }
+    case ExprOp::Range: {
+        double from = NumberOperand(e.kids[0], eval, "colon operator");
+        double step = e.kids.size() == 3 ? NumberOperand(e.kids[1], eval, "colon operator") : 1;
+        return RangeArray(e, from, step, NumberOperand(e.kids.back(), eval, "colon operator"));
+    }
+    case ExprOp::Elementwise: {
+        Value a = eval(e.kids[0]);
+        if (e.kids.size() == 1) return Elementwise(e, a, nullptr);
+        Value b = eval(e.kids[1]);
+        return Elementwise(e, a, &b);
+    }
     default: break;
     }
     if (e.op < ExprOp::Add || e.op > ExprOp::Ge) Fail(e.loc, "internal error: unknown operator");
@@ -47,10 +79,20 @@ Value Operator(const CExpr &e, EvalKid &&eval) {
     return BinaryOperator(e, a, b);
 }
 
-// A built-in function (e.op == ExprOp::Builtin). rand() and p() draw from
-// `rng`; without one (null) they fail.
+// The built-ins from BuiltinId::Find on (builtins_library.cpp), on their
+// evaluated arguments `args`.
+Value LibraryBuiltin(const CExpr &e, const std::vector<Value> &args, base::RandomStream *rng);
+
+// A built-in function (e.op == ExprOp::Builtin). rand(), p() and listRandom()
+// draw from `rng`; without one (null) they fail.
 template <typename EvalKid>
 Value CallBuiltin(const CExpr &e, EvalKid &&eval, base::RandomStream *rng) {
+    if (e.sub >= static_cast<uint16_t>(BuiltinId::Find)) {
+        std::vector<Value> args;
+        args.reserve(e.kids.size());
+        for (const CExpr &k : e.kids) args.push_back(eval(k));
+        return LibraryBuiltin(e, args, rng);
+    }
     auto n = [&](size_t i) { return NumberOperand(e.kids[i], eval, "argument"); };
     auto check = [&](double v) -> Value {
         if (!std::isfinite(v)) Fail(e.loc, "result is not a finite number");
@@ -126,6 +168,7 @@ Value CallBuiltin(const CExpr &e, EvalKid &&eval, base::RandomStream *rng) {
         }
         Fail(e.loc, std::string("len(): expected a string, found a ") + TypeName(v));
     }
+    default: break;  // the library's, above
     }
     Fail(e.loc, "internal error: unknown built-in");
 }

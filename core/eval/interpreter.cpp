@@ -71,6 +71,7 @@ void Evaluator::BeginShape(const InitialShape &initial, uint64_t shapeSeed, Attr
 Evaluator Evaluator::Silent() const {
     Evaluator e = *this;
     e.choices_ = nullptr;
+    e.printed = nullptr;
     return e;
 }
 
@@ -127,17 +128,19 @@ Value Evaluator::ShapeAttr(ShapeAttrId id, const Shape &s) {
     case ShapeAttrId::ScopeTx: return sc.origin.x;
     case ShapeAttrId::ScopeTy: return sc.origin.y;
     case ShapeAttrId::ScopeTz: return sc.origin.z;
-    case ShapeAttrId::ScopeRx:
-    case ShapeAttrId::ScopeRy:
-    case ShapeAttrId::ScopeRz: {
-        // Euler angles (degrees) of the scope axes, rotation order x, y, z.
-        const glm::dmat3 &m = sc.axes;
-        double ry = std::asin(std::clamp(m[2][0], -1.0, 1.0));
-        double rx = std::atan2(-m[2][1], m[2][2]);
-        double rz = std::atan2(-m[1][0], m[0][0]);
-        double v = id == ShapeAttrId::ScopeRx ? rx : id == ShapeAttrId::ScopeRy ? ry : rz;
-        return v / kDegrees;
-    }
+    case ShapeAttrId::ScopeRx: return EulerDegrees(sc.axes).x;
+    case ShapeAttrId::ScopeRy: return EulerDegrees(sc.axes).y;
+    case ShapeAttrId::ScopeRz: return EulerDegrees(sc.axes).z;
+    case ShapeAttrId::ScopeElevation: return sc.origin.y;
+    case ShapeAttrId::InitialShapeStartRule:
+        return opt_.startRule.empty() ? prog_.startRule : opt_.startRule;
+    case ShapeAttrId::OriginPx: return initial_->scope.origin.x;
+    case ShapeAttrId::OriginPy: return initial_->scope.origin.y;
+    case ShapeAttrId::OriginPz: return initial_->scope.origin.z;
+    case ShapeAttrId::OriginOx: return EulerDegrees(initial_->scope.axes).x;
+    case ShapeAttrId::OriginOy: return EulerDegrees(initial_->scope.axes).y;
+    case ShapeAttrId::OriginOz: return EulerDegrees(initial_->scope.axes).z;
+    case ShapeAttrId::CompSel: return std::string(s.compSel);
     case ShapeAttrId::SplitIndex: return static_cast<double>(s.splitIndex);
     case ShapeAttrId::SplitTotal: return static_cast<double>(s.splitTotal);
     case ShapeAttrId::CompIndex: return static_cast<double>(s.compIndex);
@@ -149,8 +152,16 @@ Value Evaluator::ShapeAttr(ShapeAttrId id, const Shape &s) {
     case ShapeAttrId::ColorG: return static_cast<double>(s.color.g);
     case ShapeAttrId::ColorB: return static_cast<double>(s.color.b);
     case ShapeAttrId::ColorA: return static_cast<double>(s.color.a);
+    default: break;  // the geometry functions, in Eval
     }
     return 0.0;
+}
+
+glm::dvec3 EulerDegrees(const glm::dmat3 &m) {
+    double ry = std::asin(std::clamp(m[2][0], -1.0, 1.0));
+    double rx = std::atan2(-m[2][1], m[2][2]);
+    double rz = std::atan2(-m[1][0], m[0][0]);
+    return glm::dvec3(rx, ry, rz) / kDegrees;
 }
 
 Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
@@ -159,7 +170,14 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
     case ExprOp::Param: return f.params[e.index];
     case ExprOp::Attr:
     case ExprOp::Const: return AttrValue(e.index, s);
-    case ExprOp::ShapeAttr: return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
+    case ExprOp::ShapeAttr: {
+        if (e.sub < static_cast<uint16_t>(ShapeAttrId::GeometryAreaOf)) {
+            return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
+        }
+        std::vector<double> args;
+        for (const CExpr &k : e.kids) args.push_back(Num(k, s, f, "argument"));
+        return GeometryFunction(e, args, s);
+    }
     case ExprOp::Builtin: return Builtin(e, s, f);
     case ExprOp::Call: {
         const CFunction &fn = prog_.functions[e.index];
@@ -197,8 +215,12 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
 }
 
 Value Evaluator::Builtin(const CExpr &e, Shape &s, const Frame &f) {
-    return CallBuiltin(
+    Value v = CallBuiltin(
         e, [&](const CExpr &k) { return Eval(k, s, f); }, &s.rng);
+    if (printed && e.sub == static_cast<uint16_t>(BuiltinId::Print)) {
+        printed->push_back(e.loc.ToString() + ": " + ToString(v));
+    }
+    return v;
 }
 
 size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
@@ -217,7 +239,9 @@ size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
 // Successors and the shape tree
 
 Derivation::Derivation(const Program &p, const DeriveOptions &o, DeriveResult &r)
-    : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {}
+    : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {
+    eval.printed = &r.printed;
+}
 
 Derivation::~Derivation() = default;
 
@@ -369,7 +393,7 @@ void Derivation::DeriveShape(const InitialShape &initial, int index, int32_t sta
         else if (v.index() == 1)
             nv.value = std::get<1>(v);
         else
-            nv.value = std::get<2>(v);
+            nv.value = ToString(v);  // strings, and arrays as written
         info.attrs.push_back(std::move(nv));
     }
     res.model.initialShapes.push_back(std::move(info));

@@ -117,6 +117,46 @@ constexpr BuiltinSignature kBuiltins[] = {
     {"fract", BuiltinId::Fract, 1, 1, "fract(x)"},
     {"sign", BuiltinId::Sign, 1, 1, "sign(x)"},
     {"clamp", BuiltinId::Clamp, 3, 3, "clamp(x, lo, hi)"},
+    {"isinf", BuiltinId::IsInf, 1, 1, "isinf(x)"},
+    {"find", BuiltinId::Find, 3, 3, "find(string, match, n)"},
+    {"findFirst", BuiltinId::FindFirst, 1, 2, "findFirst(bool[]) or findFirst(string, match)"},
+    {"findLast", BuiltinId::FindLast, 2, 2, "findLast(string, match)"},
+    {"count", BuiltinId::Count, 2, 2, "count(string, match)"},
+    {"replace", BuiltinId::Replace, 3, 3, "replace(string, old, new)"},
+    {"substring", BuiltinId::Substring, 3, 3, "substring(string, start, end)"},
+    {"getPrefix", BuiltinId::GetPrefix, 2, 2, "getPrefix(string, match)"},
+    {"getSuffix", BuiltinId::GetSuffix, 2, 2, "getSuffix(string, match)"},
+    {"getRange", BuiltinId::GetRange, 3, 3, "getRange(string, prefix, suffix)"},
+    {"print", BuiltinId::Print, 1, 1, "print(value)"},
+    {"listItem", BuiltinId::ListItem, 2, 2, "listItem(list, index)"},
+    {"listSize", BuiltinId::ListSize, 1, 1, "listSize(list)"},
+    {"listRandom", BuiltinId::ListRandom, 1, 1, "listRandom(list)"},
+    {"listIndex", BuiltinId::ListIndex, 2, 2, "listIndex(list, item)"},
+    {"listRange", BuiltinId::ListRange, 3, 3, "listRange(list, from, to)"},
+    {"listClean", BuiltinId::ListClean, 1, 1, "listClean(list)"},
+    {"listAdd", BuiltinId::ListAdd, 2, 2, "listAdd(list, item)"},
+    {"listRemove", BuiltinId::ListRemove, 2, 2, "listRemove(list, item)"},
+    {"listRemoveAll", BuiltinId::ListRemoveAll, 2, 2, "listRemoveAll(list, item)"},
+    {"listRetainAll", BuiltinId::ListRetainAll, 2, 2, "listRetainAll(list, item)"},
+    {"listFirst", BuiltinId::ListFirst, 1, 1, "listFirst(list)"},
+    {"listLast", BuiltinId::ListLast, 1, 1, "listLast(list)"},
+    {"listCount", BuiltinId::ListCount, 2, 2, "listCount(list, item)"},
+    {"listTerminate", BuiltinId::ListTerminate, 1, 1, "listTerminate(list)"},
+    {"colorRGBToHex", BuiltinId::ColorRGBToHex, 3, 3, "colorRGBToHex(r, g, b)"},
+    {"colorHSVToHex", BuiltinId::ColorHSVToHex, 3, 3, "colorHSVToHex(h, s, v)"},
+    {"colorHexToH", BuiltinId::ColorHexToH, 1, 1, "colorHexToH(\"#rrggbb\")"},
+    {"colorHexToS", BuiltinId::ColorHexToS, 1, 1, "colorHexToS(\"#rrggbb\")"},
+    {"colorHexToV", BuiltinId::ColorHexToV, 1, 1, "colorHexToV(\"#rrggbb\")"},
+    {"colorRamp", BuiltinId::ColorRamp, 2, 2, "colorRamp(ramp, value)"},
+    {"size", BuiltinId::Size, 1, 1, "size(array)"},
+    {"nRows", BuiltinId::NRows, 1, 1, "nRows(array)"},
+    {"nColumns", BuiltinId::NColumns, 1, 1, "nColumns(array)"},
+    {"transpose", BuiltinId::Transpose, 1, 1, "transpose(array)"},
+    {"sum", BuiltinId::Sum, 1, 1, "sum(float[])"},
+    {"floatArray", BuiltinId::FloatArray, 1, 1, "floatArray(value)"},
+    {"boolArray", BuiltinId::BoolArray, 1, 1, "boolArray(value)"},
+    {"stringArray", BuiltinId::StringArray, 1, 1, "stringArray(value)"},
+    {"splitString", BuiltinId::SplitString, 2, 2, "splitString(string, separator)"},
 };
 
 struct ShapeAttrName {
@@ -125,16 +165,35 @@ struct ShapeAttrName {
 };
 
 constexpr ShapeAttrName kShapeAttrs[] = {
-    {"scope.sx", ShapeAttrId::ScopeSx},        {"scope.sy", ShapeAttrId::ScopeSy},
-    {"scope.sz", ShapeAttrId::ScopeSz},        {"scope.tx", ShapeAttrId::ScopeTx},
-    {"scope.ty", ShapeAttrId::ScopeTy},        {"scope.tz", ShapeAttrId::ScopeTz},
-    {"scope.rx", ShapeAttrId::ScopeRx},        {"scope.ry", ShapeAttrId::ScopeRy},
-    {"scope.rz", ShapeAttrId::ScopeRz},        {"split.index", ShapeAttrId::SplitIndex},
-    {"split.total", ShapeAttrId::SplitTotal},  {"comp.index", ShapeAttrId::CompIndex},
-    {"comp.total", ShapeAttrId::CompTotal},    {"geometry.area", ShapeAttrId::GeometryArea},
-    {"seedian", ShapeAttrId::Seedian},         {"initialShape.name", ShapeAttrId::InitialShapeName},
-    {"material.color.r", ShapeAttrId::ColorR}, {"material.color.g", ShapeAttrId::ColorG},
-    {"material.color.b", ShapeAttrId::ColorB}, {"material.opacity", ShapeAttrId::ColorA},
+    {"scope.sx", ShapeAttrId::ScopeSx},
+    {"scope.sy", ShapeAttrId::ScopeSy},
+    {"scope.sz", ShapeAttrId::ScopeSz},
+    {"scope.tx", ShapeAttrId::ScopeTx},
+    {"scope.ty", ShapeAttrId::ScopeTy},
+    {"scope.tz", ShapeAttrId::ScopeTz},
+    {"scope.rx", ShapeAttrId::ScopeRx},
+    {"scope.ry", ShapeAttrId::ScopeRy},
+    {"scope.rz", ShapeAttrId::ScopeRz},
+    {"split.index", ShapeAttrId::SplitIndex},
+    {"split.total", ShapeAttrId::SplitTotal},
+    {"comp.index", ShapeAttrId::CompIndex},
+    {"comp.total", ShapeAttrId::CompTotal},
+    {"geometry.area", ShapeAttrId::GeometryArea},
+    {"seedian", ShapeAttrId::Seedian},
+    {"initialShape.name", ShapeAttrId::InitialShapeName},
+    {"material.color.r", ShapeAttrId::ColorR},
+    {"material.color.g", ShapeAttrId::ColorG},
+    {"material.color.b", ShapeAttrId::ColorB},
+    {"material.opacity", ShapeAttrId::ColorA},
+    {"scope.elevation", ShapeAttrId::ScopeElevation},
+    {"initialShape.startRule", ShapeAttrId::InitialShapeStartRule},
+    {"initialShape.origin.px", ShapeAttrId::OriginPx},
+    {"initialShape.origin.py", ShapeAttrId::OriginPy},
+    {"initialShape.origin.pz", ShapeAttrId::OriginPz},
+    {"initialShape.origin.ox", ShapeAttrId::OriginOx},
+    {"initialShape.origin.oy", ShapeAttrId::OriginOy},
+    {"initialShape.origin.oz", ShapeAttrId::OriginOz},
+    {"comp.sel", ShapeAttrId::CompSel},
 };
 
 }  // namespace
@@ -152,6 +211,13 @@ const BuiltinSignature *FindBuiltin(std::string_view name) {
         if (b.name == name) return &b;
     }
     return nullptr;
+}
+
+const char *BuiltinName(BuiltinId id) {
+    for (const BuiltinSignature &b : kBuiltins) {
+        if (b.id == id) return b.name.data();  // string literals: terminated
+    }
+    return "built-in";
 }
 
 std::optional<ShapeAttrId> FindShapeAttr(std::string_view name) {

@@ -52,6 +52,11 @@ enum class ExprOp : uint8_t {
     SampleExists,  // kids: the element key from its root, each a Literal whose index is
                    // the symbol and literal the ordinal (a float): whether a leaf has it
     SampleReport,  // literal: a report key: the sum of the sample's values of it
+    // Arrays (builtins_array.cpp):
+    ArrayLiteral,  // kids: the elements, row-major; index: columns per row (0: one row)
+    Index,         // kids: the array, then one or two indices
+    Range,         // kids: from, [step,] to: the colon operator's float row
+    Elementwise,   // sub: the ExprOp applied to each element (Neg, Not, Add…); kids: 1 or 2
 };
 
 enum class ShapeAttrId : uint16_t {
@@ -75,6 +80,30 @@ enum class ShapeAttrId : uint16_t {
     ColorG,
     ColorB,
     ColorA,
+    ScopeElevation,
+    InitialShapeStartRule,
+    OriginPx,
+    OriginPy,
+    OriginPz,
+    OriginOx,
+    OriginOy,
+    OriginOz,
+    CompSel,
+    // Geometry functions (builtins_shape.cpp): index, a selector (-1: none);
+    // kids, float arguments (tolerances).
+    GeometryAreaOf,
+    GeometryAngle,
+    GeometryIsRectangular,
+    GeometryIsPlanar,
+    GeometryIsConcave,
+    GeometryIsClosedSurface,
+    GeometryNVertices,
+    GeometryNEdges,
+    GeometryNFaces,
+    GeometryNHoles,
+    GeometryHeight,
+    GeometryVolume,
+    GeometryBoundaryLength,
 };
 
 enum class BuiltinId : uint16_t {
@@ -106,6 +135,49 @@ enum class BuiltinId : uint16_t {
     Fract,
     Sign,
     Clamp,
+    // The library of builtins_library.cpp: arguments evaluated first, then
+    // LibraryBuiltin (strings, string lists, colours).
+    Find,
+    FindFirst,
+    FindLast,
+    Count,
+    Replace,
+    Substring,
+    GetPrefix,
+    GetSuffix,
+    GetRange,
+    Print,
+    IsInf,
+    ListItem,
+    ListSize,
+    ListRandom,
+    ListIndex,
+    ListRange,
+    ListClean,
+    ListAdd,
+    ListRemove,
+    ListRemoveAll,
+    ListRetainAll,
+    ListFirst,
+    ListLast,
+    ListCount,
+    ListTerminate,
+    ColorRGBToHex,
+    ColorHSVToHex,
+    ColorHexToH,
+    ColorHexToS,
+    ColorHexToV,
+    ColorRamp,
+    // Arrays (builtins_array.cpp)
+    Size,
+    NRows,
+    NColumns,
+    Transpose,
+    Sum,
+    FloatArray,
+    BoolArray,
+    StringArray,
+    SplitString,
 };
 
 struct CExpr {
