@@ -18,6 +18,8 @@ extern const OpSignature kInsertOp, kPrimitiveCubeOp, kPrimitiveQuadOp,  // ops_
     kPrimitiveCylinderOp;
 extern const OpSignature kPackOp;                                                 // ops_pack.cpp
 extern const OpSignature kSizeOp, kRoomOp, kConnectOp, kWindowOp, kAlongEdgesOp;  // ops_house.cpp
+extern const OpSignature kOffsetOp, kSetbackOp, kShapeLOp, kShapeUOp, kShapeOOp,  // ops_polygon.cpp
+    kReverseNormalsOp;
 
 namespace {
 
@@ -37,13 +39,13 @@ std::vector<const OpSignature *> RegisterOps() {
         &kTextureOp, &kSetupProjectionOp, &kProjectUVOp, &kTileUVOp, &kScaleUVOp,
         &kTranslateUVOp, &kRotateUVOp, &kNormalizeUVOp, &kDeleteUVOp, &kSetNormalsOp,
         &kSoftenNormalsOp, &kResetMaterialOp, &kLabelOp,
+        // Polygon operations on a shape's faces (ops_polygon.cpp).
+        &kOffsetOp, &kSetbackOp, &kShapeLOp, &kShapeUOp, &kShapeOOp, &kReverseNormalsOp,
     };
     // clang-format on
 }
 
 constexpr std::string_view kUnsupported[] = {
-    "offset",
-    "setback",
     "setbackPerEdge",
     "setbackToArea",
     "roofRidge",
@@ -52,9 +54,6 @@ constexpr std::string_view kUnsupported[] = {
     "scatter",
     "splitArea",
     "splitAndSetbackPerimeter",
-    "shapeL",
-    "shapeU",
-    "shapeO",
     "innerRectangle",
     "trim",
     "taper",
@@ -68,7 +67,6 @@ constexpr std::string_view kUnsupported[] = {
     "convexify",
     "cleanupGeometry",
     "deleteHoles",
-    "reverseNormals",
     "reduceGeometry",
     "resetGeometry",
     "rectify",

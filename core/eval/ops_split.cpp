@@ -122,6 +122,8 @@ enum class CompSelector : uint8_t {
     Vertical,
     Horizontal,
     All,
+    Inside,  // offset's inside faces
+    Border,  // offset's border faces
     Index,
 };
 
@@ -149,6 +151,8 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
         {"vertical", CompSelector::Vertical},
         {"horizontal", CompSelector::Horizontal},
         {"all", CompSelector::All},
+        {"inside", CompSelector::Inside},
+        {"border", CompSelector::Border},
     };
     const lang::PartGroup &g = *call.item.block;
     auto args = std::make_shared<CompArgs>();
@@ -180,12 +184,10 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
         if (!known) {
             c.Error(p.loc,
                     "comp selector: expected front, back, left, right, top, bottom, "
-                    "side, vertical, horizontal, all or a face index");
+                    "side, vertical, horizontal, all, inside, border or a face index");
             continue;
         }
-        part.body = static_cast<int32_t>(item.bodies.size());
-        item.bodies.emplace_back();
-        if (p.body) c.Successor(*p.body, item.bodies.back());
+        part.body = CompilePartBody(p, c, item);
         args->parts.push_back(part);
     }
     return args;
@@ -204,6 +206,8 @@ bool Selects(const CompPart &part, const geom::Component &c, int faceIndex) {
     case CompSelector::Vertical: return c.side != FaceSide::Top && c.side != FaceSide::Bottom;
     case CompSelector::Horizontal: return c.side == FaceSide::Top || c.side == FaceSide::Bottom;
     case CompSelector::All: return true;
+    case CompSelector::Inside: return c.tag == "offset.inside";
+    case CompSelector::Border: return c.tag == "offset.border";
     case CompSelector::Index: return part.faceIndex == faceIndex;
     }
     return false;

@@ -167,6 +167,15 @@ constexpr double kDegrees = 3.14159265358979323846 / 180.0;
 // fitted tightly around it (alignScopeToAxes, split's adjust).
 void Reframe(Shape &s, const glm::dmat3 &axes);
 
+// A part of a selector block (comp, setback…): its body compiled into
+// item.bodies; returns its index there.
+inline int32_t CompilePartBody(const lang::Part &p, OpCompiler &c, CItem &item) {
+    const int32_t body = static_cast<int32_t>(item.bodies.size());
+    item.bodies.emplace_back();
+    if (p.body) c.Successor(*p.body, item.bodies.back());
+    return body;
+}
+
 // ---------------------------------------------------------------------------
 // Expressions and attrs (interpreter.cpp)
 
@@ -247,6 +256,7 @@ class Derivation {
     std::vector<Node> &nodes;
     Evaluator eval;
     int initialIndex = 0;
+    Scope initialScope;  // the initial shape's scope: the object frame (object.* selectors)
     std::unique_ptr<House> house;  // the house being laid out, if any
 
   private:

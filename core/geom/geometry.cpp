@@ -186,6 +186,10 @@ bool IsAxisAlignedUnitRect(const std::vector<dvec3> &local) {
 
 }  // namespace
 
+FaceSide ClassifyDirection(const Scope &scope, const dvec3 &worldDirection) {
+    return Classify(scope, worldDirection);
+}
+
 std::vector<std::vector<dvec3>> WorldFaces(const Scope &scope, const Geometry &g) {
     std::vector<std::vector<dvec3>> out;
     switch (g.kind) {
@@ -290,6 +294,7 @@ std::vector<Component> ComponentFaces(const Scope &scope, const Geometry &g) {
         // their pitch; gable ends and shed sides keep their direction.
         if (g.kind == Geometry::Kind::Faces && f < g.faces->tags.size()) {
             const std::string &tag = g.faces->tags[f];
+            comp.tag = tag;
             if (tag == "roof.top") comp.side = FaceSide::Top;
             if (tag == "roof.bottom") comp.side = FaceSide::Bottom;
         }

@@ -77,7 +77,12 @@ struct Component {
     Scope scope;
     Geometry geometry;
     FaceSide side = FaceSide::Front;
+    std::string tag;  // the face's FaceSet tag, if any ("offset.inside", "roof.top"…)
 };
+
+// The side of `scope` a world direction points to (what comp(f) calls a face
+// whose normal it is): top and bottom within 45 degrees of the scope's y.
+FaceSide ClassifyDirection(const Scope &scope, const glm::dvec3 &worldDirection);
 
 // World positions of the faces of `g` in `scope`, one polygon per face, in the
 // order comp(f) numbers them. Rect: one face; Box: front, right, back, left,
