@@ -19,7 +19,7 @@ extern const OpSignature kInsertOp, kPrimitiveCubeOp, kPrimitiveQuadOp,  // ops_
 extern const OpSignature kPackOp;                                                 // ops_pack.cpp
 extern const OpSignature kSizeOp, kRoomOp, kConnectOp, kWindowOp, kAlongEdgesOp;  // ops_house.cpp
 extern const OpSignature kOffsetOp, kSetbackOp, kShapeLOp, kShapeUOp, kShapeOOp,  // ops_polygon.cpp
-    kReverseNormalsOp;
+    kInnerRectangleOp, kReverseNormalsOp;
 
 namespace {
 
@@ -40,7 +40,8 @@ std::vector<const OpSignature *> RegisterOps() {
         &kTranslateUVOp, &kRotateUVOp, &kNormalizeUVOp, &kDeleteUVOp, &kSetNormalsOp,
         &kSoftenNormalsOp, &kResetMaterialOp, &kLabelOp,
         // Polygon operations on a shape's faces (ops_polygon.cpp).
-        &kOffsetOp, &kSetbackOp, &kShapeLOp, &kShapeUOp, &kShapeOOp, &kReverseNormalsOp,
+        &kOffsetOp, &kSetbackOp, &kShapeLOp, &kShapeUOp, &kShapeOOp, &kInnerRectangleOp,
+        &kReverseNormalsOp,
     };
     // clang-format on
 }
@@ -54,7 +55,6 @@ constexpr std::string_view kUnsupported[] = {
     "scatter",
     "splitArea",
     "splitAndSetbackPerimeter",
-    "innerRectangle",
     "trim",
     "taper",
     "mirror",

@@ -150,6 +150,7 @@ struct SetbackPart {
 
 struct SetbackArgs final : OpArgs {
     std::vector<SetbackPart> parts;
+    bool alongEdges = false;  // innerRectangle(edge)
 };
 
 // Parses one selector name into `part`; false when it is not one.
@@ -189,8 +190,8 @@ bool ParseEdgeSelector(std::string_view name, SetbackPart &part) {
 }
 
 // The parts of a setback-like block. `shapeSelector`: shapeL/U/O's `shape | remainder`.
-std::shared_ptr<const OpArgs> CompileEdgeParts(const OpCall &call, OpCompiler &c, CItem &item,
-                                               bool shapeSelector) {
+std::shared_ptr<SetbackArgs> CompileEdgeParts(const OpCall &call, OpCompiler &c, CItem &item,
+                                              bool shapeSelector) {
     const lang::PartGroup &g = *call.item.block;
     auto args = std::make_shared<SetbackArgs>();
     const std::string name(call.sig.name);
@@ -239,6 +240,13 @@ std::shared_ptr<const OpArgs> CompileSetback(const OpCall &call, OpCompiler &c, 
 
 std::shared_ptr<const OpArgs> CompileShapeLUO(const OpCall &call, OpCompiler &c, CItem &item) {
     return CompileEdgeParts(call, c, item, true);
+}
+
+std::shared_ptr<const OpArgs> CompileInnerRectangle(const OpCall &call, OpCompiler &c,
+                                                    CItem &item) {
+    std::shared_ptr<SetbackArgs> args = CompileEdgeParts(call, c, item, true);
+    args->alongEdges = call.params[0].keyword == 1;
+    return args;
 }
 
 // Does `part` take an edge whose outward direction is `out`?
@@ -383,6 +391,72 @@ void RunShapeLUO(const CItem &item, Shape &cur, OpEnv &env) {
 }
 
 // ---------------------------------------------------------------------------
+// innerRectangle
+
+// innerRectangle(scope): the face seen along the scope axis nearest its normal, in the
+// other two scope axes; a point found there goes back onto the face's plane.
+struct ScopeView {
+    dvec3 origin{0.0}, u{1, 0, 0}, v{0, 1, 0}, m{0, 0, 1}, n{0, 0, 1};
+    bool flip = false;  // the face winds clockwise in (u, v): its loop is reversed
+
+    dvec3 World(const dvec2 &p) const {
+        dvec3 q = origin + u * p.x + v * p.y;
+        return q - m * (glm::dot(q - origin, n) / glm::dot(m, n));
+    }
+};
+
+bool ViewAlongScope(const Scope &scope, const std::vector<dvec3> &world, ScopeView &view,
+                    geom::PolygonWithHoles2 &region) {
+    view.n = geom::UnitNormal(world);
+    if (view.n == dvec3(0.0)) return false;
+    int a = geom::DominantAxis(glm::transpose(scope.axes) * view.n);
+    view.m = scope.axes[a];
+    view.u = scope.axes[(a + 1) % 3];
+    view.v = scope.axes[(a + 2) % 3];
+    view.origin = world[0];
+    Loop2 flat;
+    for (const dvec3 &p : world)
+        flat.emplace_back(glm::dot(p - view.origin, view.u), glm::dot(p - view.origin, view.v));
+    region.outer = geom::CleanLoop(flat);
+    if (region.outer.size() < 3) return false;
+    view.flip = geom::SignedArea2D(region.outer) < 0;
+    if (view.flip) std::reverse(region.outer.begin(), region.outer.end());
+    return true;
+}
+
+void RunInnerRectangle(const CItem &item, Shape &cur, OpEnv &env) {
+    const SetbackArgs &args = ArgsOf<SetbackArgs>(item);
+    PartPieces pieces(args.parts.size());
+    for (const auto &world : geom::WorldFaces(cur.scope, cur.geometry)) {
+        ScopeView view;
+        FacePlane plane;
+        geom::PolygonWithHoles2 region;
+        if (args.alongEdges) {
+            if (!MakePlane(world, plane)) continue;
+            region = plane.region;
+        } else if (!ViewAlongScope(cur.scope, world, view, region)) {
+            continue;
+        }
+        geom::InnerRectangleResult r = geom::InnerRectangle(region, args.alongEdges);
+        if (!r.error.empty()) Fail(item.loc, "innerRectangle(): " + r.error);
+        auto lift = [&](Loop2 l) {
+            if (args.alongEdges) return plane.World(l);
+            if (view.flip) std::reverse(l.begin(), l.end());
+            std::vector<dvec3> out;
+            for (const dvec2 &q : l) out.push_back(view.World(q));
+            return out;
+        };
+        for (size_t p = 0; p < args.parts.size(); ++p) {
+            if (args.parts[p].sel == EdgeSel::Shape && !r.rectangle.empty())
+                pieces[p].push_back(lift(r.rectangle));
+            if (args.parts[p].sel != EdgeSel::Remainder) continue;
+            for (const Loop2 &l : r.remainder) pieces[p].push_back(lift(l));
+        }
+    }
+    EmitParts(item, args.parts, pieces, cur, env);
+}
+
+// ---------------------------------------------------------------------------
 // reverseNormals
 
 void RunReverseNormals(const CItem &, Shape &cur, OpEnv &) {
@@ -399,6 +473,8 @@ constexpr ParamSpec kOffsetParams[] = {
     {ParamKind::Keyword, true, "the faces to keep", kKeepFaces},
 };
 constexpr ParamSpec kOneNumber[] = {{ParamKind::Expr}};
+constexpr std::string_view kAlignments[] = {"scope", "edge"};
+constexpr ParamSpec kAlignment[] = {{ParamKind::Keyword, false, "an alignment", kAlignments}};
 constexpr ParamSpec kWidths[] = {
     {ParamKind::Expr}, {ParamKind::Expr}, {ParamKind::Expr, true}, {ParamKind::Expr, true}};
 
@@ -461,6 +537,16 @@ extern const OpSignature kShapeOOp{
     MeasureRole::Ends,
     detail::CompileShapeLUO,
     detail::RunShapeLUO};
+extern const OpSignature kInnerRectangleOp{
+    "innerRectangle",
+    1,
+    1,
+    BlockKind::Comp,
+    detail::kAlignment,
+    "innerRectangle(scope|edge){ shape : … | remainder : … }",
+    MeasureRole::Ends,
+    detail::CompileInnerRectangle,
+    detail::RunInnerRectangle};
 extern const OpSignature kReverseNormalsOp{"reverseNormals",    0,       0,
                                            BlockKind::None,     {},      "reverseNormals()",
                                            MeasureRole::Replay, nullptr, detail::RunReverseNormals};

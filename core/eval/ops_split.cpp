@@ -1,5 +1,6 @@
 // split and comp: the operations that subdivide a shape into parts.
 #include <algorithm>
+#include <cmath>
 
 #include "core/eval/run.h"
 #include "core/geom/split_layout.h"
@@ -121,6 +122,8 @@ enum class CompSelector : uint8_t {
     Side,
     Vertical,
     Horizontal,
+    Aslant,
+    Nutant,
     All,
     Inside,  // offset's inside faces
     Border,  // offset's border faces
@@ -130,7 +133,8 @@ enum class CompSelector : uint8_t {
 struct CompPart {
     CompSelector selector = CompSelector::All;
     int32_t faceIndex = -1;  // Index selector
-    bool merged = false;     // `=`: one shape for all selected faces
+    int frame = 0;        // front…side: 0 the scope, 1 object.* (the initial shape's), 2 world.*
+    bool merged = false;  // `=`: one shape for all selected faces
     int32_t body = -1;
     FileLoc loc;
 };
@@ -150,9 +154,25 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
         {"side", CompSelector::Side},
         {"vertical", CompSelector::Vertical},
         {"horizontal", CompSelector::Horizontal},
+        {"aslant", CompSelector::Aslant},
+        {"nutant", CompSelector::Nutant},
         {"all", CompSelector::All},
         {"inside", CompSelector::Inside},
         {"border", CompSelector::Border},
+        {"object.front", CompSelector::Front},
+        {"object.back", CompSelector::Back},
+        {"object.left", CompSelector::Left},
+        {"object.right", CompSelector::Right},
+        {"object.top", CompSelector::Top},
+        {"object.bottom", CompSelector::Bottom},
+        {"object.side", CompSelector::Side},
+        {"world.south", CompSelector::Front},
+        {"world.north", CompSelector::Back},
+        {"world.west", CompSelector::Left},
+        {"world.east", CompSelector::Right},
+        {"world.up", CompSelector::Top},
+        {"world.down", CompSelector::Bottom},
+        {"world.side", CompSelector::Side},
     };
     const lang::PartGroup &g = *call.item.block;
     auto args = std::make_shared<CompArgs>();
@@ -171,6 +191,9 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
                 for (const auto &[name, sel] : kSelectors) {
                     if (p.key->text == name) {
                         part.selector = sel;
+                        part.frame = name.rfind("object.", 0) == 0  ? 1
+                                     : name.rfind("world.", 0) == 0 ? 2
+                                                                    : 0;
                         known = true;
                     }
                 }
@@ -184,7 +207,8 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
         if (!known) {
             c.Error(p.loc,
                     "comp selector: expected front, back, left, right, top, bottom, "
-                    "side, vertical, horizontal, all, inside, border or a face index");
+                    "side, vertical, horizontal, aslant, nutant, all, inside, border, "
+                    "object.*, world.* or a face index");
             continue;
         }
         part.body = CompilePartBody(p, c, item);
@@ -193,18 +217,46 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
     return args;
 }
 
-bool Selects(const CompPart &part, const geom::Component &c, int faceIndex) {
+// The angle in degrees between a face's normal and the scope's xz-plane
+// (positive upwards), which vertical, horizontal, aslant and nutant classify.
+double Elevation(const Scope &scope, const geom::Component &c) {
+    glm::dvec3 n = glm::transpose(scope.axes) * c.scope.axes[2];
+    return std::asin(std::clamp(n.y / glm::length(n), -1.0, 1.0)) / kDegrees;
+}
+
+bool Selects(const CompPart &part, const geom::Component &c, int faceIndex, const Scope &scope,
+             const Scope &object) {
     using geom::FaceSide;
+    FaceSide side = c.side;
+    if (part.frame != 0) {
+        side = geom::ClassifyDirection(part.frame == 1 ? object : Scope{}, c.scope.axes[2]);
+    }
     switch (part.selector) {
-    case CompSelector::Front: return c.side == FaceSide::Front;
-    case CompSelector::Back: return c.side == FaceSide::Back;
-    case CompSelector::Left: return c.side == FaceSide::Left;
-    case CompSelector::Right: return c.side == FaceSide::Right;
-    case CompSelector::Top: return c.side == FaceSide::Top;
-    case CompSelector::Bottom: return c.side == FaceSide::Bottom;
-    case CompSelector::Side:
-    case CompSelector::Vertical: return c.side != FaceSide::Top && c.side != FaceSide::Bottom;
-    case CompSelector::Horizontal: return c.side == FaceSide::Top || c.side == FaceSide::Bottom;
+    case CompSelector::Front: return side == FaceSide::Front;
+    case CompSelector::Back: return side == FaceSide::Back;
+    case CompSelector::Left: return side == FaceSide::Left;
+    case CompSelector::Right: return side == FaceSide::Right;
+    case CompSelector::Top: return side == FaceSide::Top;
+    case CompSelector::Bottom: return side == FaceSide::Bottom;
+    case CompSelector::Side: return side != FaceSide::Top && side != FaceSide::Bottom;
+    // The reference's ranges: vertical ]-11.25, 11.25], aslant ]11.25, 78.75],
+    // nutant ]-78.75, -11.25], horizontal the rest (up or down).
+    case CompSelector::Vertical: {
+        double a = Elevation(scope, c);
+        return a > -11.25 && a <= 11.25;
+    }
+    case CompSelector::Horizontal: {
+        double a = Elevation(scope, c);
+        return a > 78.75 || a <= -78.75;
+    }
+    case CompSelector::Aslant: {
+        double a = Elevation(scope, c);
+        return a > 11.25 && a <= 78.75;
+    }
+    case CompSelector::Nutant: {
+        double a = Elevation(scope, c);
+        return a > -78.75 && a <= -11.25;
+    }
     case CompSelector::All: return true;
     case CompSelector::Inside: return c.tag == "offset.inside";
     case CompSelector::Border: return c.tag == "offset.border";
@@ -221,7 +273,8 @@ void RunComp(const CItem &item, Shape &cur, OpEnv &env) {
     std::vector<int> owner(faces.size(), -1);
     for (size_t i = 0; i < faces.size(); ++i) {
         for (size_t p = 0; p < parts.size(); ++p) {
-            if (Selects(parts[p], faces[i], static_cast<int>(i))) {
+            if (Selects(parts[p], faces[i], static_cast<int>(i), cur.scope,
+                        env.tree.initialScope)) {
                 owner[i] = static_cast<int>(p);
                 break;
             }

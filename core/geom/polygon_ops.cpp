@@ -315,6 +315,123 @@ Moved MoveEdges(const PolygonWithHoles2 &p, const std::vector<double> &shift,
     return m;
 }
 
+// ---------------------------------------------------------------------------
+// The largest axis-aligned rectangle
+
+bool InsideRegion(const dvec2 &q, const PolygonWithHoles2 &p) {
+    if (LocatePoint2D(q, p.outer) != PointLocation::Inside) return false;
+    for (const Loop2 &h : p.holes) {
+        if (LocatePoint2D(q, h) != PointLocation::Outside) return false;
+    }
+    return true;
+}
+
+// The candidate side positions along one axis: every vertex coordinate and a grid.
+std::vector<double> Candidates(const PolygonWithHoles2 &p, int axis) {
+    std::vector<double> c;
+    auto add = [&](const Loop2 &l) {
+        for (const dvec2 &v : l) c.push_back(v[axis]);
+    };
+    add(p.outer);
+    for (const Loop2 &h : p.holes) add(h);
+    auto [lo, hi] = std::minmax_element(c.begin(), c.end());
+    const double a = *lo, b = *hi;
+    for (int k = 1; k < 48; ++k) c.push_back(a + (b - a) * k / 48);
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    return c;
+}
+
+// The tallest inside span [y0, y1] of the strip x0 < x < x1: the heights no edge
+// crosses within the strip, in a gap whose middle lies inside the region.
+bool TallestSpan(const PolygonWithHoles2 &p, double x0, double x1, double &y0, double &y1) {
+    std::vector<std::pair<double, double>> blocked;
+    const double tol = 1e-12 * (std::abs(x0) + std::abs(x1) + 1);
+    auto scan = [&](const Loop2 &l) {
+        for (size_t i = 0; i < l.size(); ++i) {
+            dvec2 a = l[i], b = l[(i + 1) % l.size()];
+            if (a.x > b.x) std::swap(a, b);
+            // Edges meeting the open strip only at its sides block nothing; the others
+            // block the heights they pass through inside it.
+            if (b.x <= x0 + tol || a.x >= x1 - tol) continue;
+            double ya = a.y, yb = b.y;
+            if (b.x - a.x > tol) {
+                auto at = [&](double x) { return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x); };
+                ya = at(std::max(a.x, x0));
+                yb = at(std::min(b.x, x1));
+            }
+            blocked.emplace_back(std::min(ya, yb), std::max(ya, yb));
+        }
+    };
+    scan(p.outer);
+    for (const Loop2 &h : p.holes) scan(h);
+    std::sort(blocked.begin(), blocked.end());
+    bool found = false;
+    double reach = -INFINITY;
+    for (size_t k = 0; k < blocked.size(); ++k) {
+        reach = std::max(reach, blocked[k].second);
+        if (k + 1 == blocked.size()) break;
+        double lo = reach, hi = blocked[k + 1].first;
+        if (hi <= lo || (found && hi - lo <= y1 - y0)) continue;
+        if (!InsideRegion({(x0 + x1) / 2, (lo + hi) / 2}, p)) continue;
+        y0 = lo, y1 = hi, found = true;
+    }
+    return found;
+}
+
+// The largest axis-aligned rectangle larger than `best` (updated), or nothing.
+Loop2 LargestAxisAlignedRectangle(const PolygonWithHoles2 &p, double &best) {
+    std::vector<double> xs = Candidates(p, 0);
+    double ylo = INFINITY, yhi = -INFINITY;
+    for (const dvec2 &v : p.outer) ylo = std::min(ylo, v.y), yhi = std::max(yhi, v.y);
+    Loop2 rect;
+    // Widest strips first: a strip no taller than the region cannot beat `best`.
+    for (size_t i = 0; i < xs.size(); ++i) {
+        for (size_t j = xs.size() - 1; j > i; --j) {
+            if ((xs[j] - xs[i]) * (yhi - ylo) <= best) break;
+            double y0 = 0, y1 = 0;
+            if (!TallestSpan(p, xs[i], xs[j], y0, y1)) continue;
+            double area = (xs[j] - xs[i]) * (y1 - y0);
+            if (area > best) {
+                best = area;
+                rect = {{xs[i], y0}, {xs[j], y0}, {xs[j], y1}, {xs[i], y1}};
+            }
+        }
+    }
+    return rect;
+}
+
+Loop2 Rotated(const Loop2 &l, double c, double s) {
+    Loop2 out;
+    for (const dvec2 &v : l) out.emplace_back(c * v.x - s * v.y, s * v.x + c * v.y);
+    return out;
+}
+
+// The largest rectangle with a side along one of the long edges.
+Loop2 LargestEdgeAlignedRectangle(const PolygonWithHoles2 &p) {
+    double best = 0;
+    Loop2 rect;
+    auto tryLoop = [&](const Loop2 &l) {
+        double longest = 0;
+        for (size_t i = 0; i < l.size(); ++i)
+            longest = std::max(longest, glm::length(l[(i + 1) % l.size()] - l[i]));
+        for (size_t i = 0; i < l.size(); ++i) {
+            dvec2 d = l[(i + 1) % l.size()] - l[i];
+            double len = glm::length(d);
+            if (len <= 0.25 * longest || len <= 0) continue;
+            // Turn the region so the edge runs along x, search, turn the result back.
+            double c = d.x / len, s = -d.y / len;
+            PolygonWithHoles2 turned{Rotated(p.outer, c, s), {}};
+            for (const Loop2 &h : p.holes) turned.holes.push_back(Rotated(h, c, s));
+            Loop2 r = LargestAxisAlignedRectangle(turned, best);
+            if (!r.empty()) rect = Rotated(r, c, -s);
+        }
+    };
+    tryLoop(p.outer);
+    for (const Loop2 &h : p.holes) tryLoop(h);
+    return rect;
+}
+
 }  // namespace
 
 size_t EdgeCount(const PolygonWithHoles2 &p) {
@@ -361,6 +478,28 @@ std::vector<Loop2> HoleFreePieces(const PolygonWithHoles2 &p) {
     }
     AppendPieces(ToCgalWithHoles<EPolygonWithHoles>(p), out, 0);
     return out;
+}
+
+InnerRectangleResult InnerRectangle(const PolygonWithHoles2 &p, bool alongEdges) {
+    InnerRectangleResult r;
+    if (!CheckRegion(p, r.error)) return r;
+    double best = 0;
+    r.rectangle =
+        alongEdges ? LargestEdgeAlignedRectangle(p) : LargestAxisAlignedRectangle(p, best);
+    try {
+        if (r.rectangle.empty()) {
+            r.remainder = HoleFreePieces(p);
+            return r;
+        }
+        EPolygonSet rest(ToCgalWithHoles<EPolygonWithHoles>(p));
+        rest.difference(ToCgal<EPolygon>(r.rectangle));
+        AppendPieces(rest, r.remainder);
+    } catch (const std::exception &e) {
+        r.error = std::string("CGAL failed: ") + e.what();
+        r.rectangle.clear();
+        r.remainder.clear();
+    }
+    return r;
 }
 
 std::vector<Loop2> UnionOfLoops(const std::vector<Loop2> &loops) {

@@ -58,6 +58,19 @@ struct SetbackResult {
 };
 SetbackResult SetbackPolygon(const PolygonWithHoles2 &p, const std::vector<double> &distances);
 
+// innerRectangle: the largest rectangle inside the region with sides along the x and y
+// axes (`alongEdges` false) or with a side along one of the edges at least a quarter as
+// long as the longest edge of their loop (true), and the rest of the region as hole-free
+// pieces. Exact on rectilinear regions (the rectangle's sides lie at vertex coordinates);
+// otherwise the sides are searched among the vertex coordinates and a 1/48 grid of the
+// extent. `rectangle` is empty (and the remainder the region) when no rectangle has area.
+struct InnerRectangleResult {
+    Loop2 rectangle;
+    std::vector<Loop2> remainder;
+    std::string error;
+};
+InnerRectangleResult InnerRectangle(const PolygonWithHoles2 &p, bool alongEdges);
+
 // The union of counter-clockwise loops, as hole-free counter-clockwise loops.
 std::vector<Loop2> UnionOfLoops(const std::vector<Loop2> &loops);
 

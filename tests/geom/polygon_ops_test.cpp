@@ -154,3 +154,50 @@ TEST(HoleFreePieces, CutsThroughEveryHole) {
 
 }  // namespace
 }  // namespace coniectura::geom
+
+namespace coniectura::geom {
+namespace {
+
+TEST(InnerRectangle, RectilinearRegionsAreExact) {
+    InnerRectangleResult r = InnerRectangle({Rect(0, 0, 10, 6), {}}, false);
+    ASSERT_EQ(r.error, "");
+    EXPECT_NEAR(SignedArea2D(r.rectangle), 60, 1e-9);
+    EXPECT_TRUE(r.remainder.empty());
+    // An L of 10 x 10 less its 5 x 5 quarter: a 10 x 5 rectangle, a 5 x 5 remainder.
+    InnerRectangleResult l = InnerRectangle({LShape(), {}}, false);
+    EXPECT_NEAR(SignedArea2D(l.rectangle), 50, 1e-9);
+    EXPECT_NEAR(TotalArea(l.remainder), 25, 1e-9);
+    // An edge strictly inside a strip blocks it: the best of this L is its 10 x 2 band.
+    InnerRectangleResult band =
+        InnerRectangle({{{0, 0}, {3, 0}, {3, 4}, {10, 4}, {10, 6}, {0, 6}}, {}}, false);
+    EXPECT_NEAR(SignedArea2D(band.rectangle), 20, 1e-9);
+    EXPECT_NEAR(TotalArea(band.remainder), 12, 1e-9);
+    // A hole in the middle of a 10 x 10 square: the widest band beside it.
+    PolygonWithHoles2 holed{Rect(0, 0, 10, 10), {Reversed(Rect(4, 3, 6, 5))}};
+    InnerRectangleResult h = InnerRectangle(holed, false);
+    EXPECT_NEAR(SignedArea2D(h.rectangle), 50, 1e-9);
+    EXPECT_NEAR(TotalArea(h.remainder), 100 - 4 - 50, 1e-9);
+}
+
+TEST(InnerRectangle, EdgeAlignedFollowsATurnedFace) {
+    // A 6 x 2 rectangle turned by 30 degrees: edge alignment finds all of it.
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    Loop2 turned;
+    for (const dvec2 &v : Rect(0, 0, 6, 2))
+        turned.emplace_back(c * v.x - s * v.y, s * v.x + c * v.y);
+    InnerRectangleResult e = InnerRectangle({turned, {}}, true);
+    ASSERT_EQ(e.error, "");
+    EXPECT_NEAR(SignedArea2D(e.rectangle), 12, 1e-9);
+    // Axis-aligned, the rectangle is smaller.
+    EXPECT_LT(SignedArea2D(InnerRectangle({turned, {}}, false).rectangle), 12 - 1);
+}
+
+TEST(InnerRectangle, TriangleIsWithinTheGrid) {
+    // A right triangle of legs 10 and 10: the best inner rectangle is 5 x 5.
+    InnerRectangleResult r = InnerRectangle({{{0, 0}, {10, 0}, {0, 10}}, {}}, false);
+    EXPECT_NEAR(SignedArea2D(r.rectangle), 25, 0.5);
+    EXPECT_NEAR(SignedArea2D(r.rectangle) + TotalArea(r.remainder), 50, 1e-9);
+}
+
+}  // namespace
+}  // namespace coniectura::geom
