@@ -18,6 +18,8 @@ extern const OpSignature kInsertOp, kPrimitiveCubeOp, kPrimitiveQuadOp,  // ops_
     kPrimitiveCylinderOp;
 extern const OpSignature kPackOp;                                                 // ops_pack.cpp
 extern const OpSignature kSizeOp, kRoomOp, kConnectOp, kWindowOp, kAlongEdgesOp;  // ops_house.cpp
+extern const OpSignature kOffsetOp, kSetbackOp, kShapeLOp, kShapeUOp, kShapeOOp,  // ops_polygon.cpp
+    kInnerRectangleOp, kReverseNormalsOp;
 
 namespace {
 
@@ -37,13 +39,14 @@ std::vector<const OpSignature *> RegisterOps() {
         &kTextureOp, &kSetupProjectionOp, &kProjectUVOp, &kTileUVOp, &kScaleUVOp,
         &kTranslateUVOp, &kRotateUVOp, &kNormalizeUVOp, &kDeleteUVOp, &kSetNormalsOp,
         &kSoftenNormalsOp, &kResetMaterialOp, &kLabelOp,
+        // Polygon operations on a shape's faces (ops_polygon.cpp).
+        &kOffsetOp, &kSetbackOp, &kShapeLOp, &kShapeUOp, &kShapeOOp, &kInnerRectangleOp,
+        &kReverseNormalsOp,
     };
     // clang-format on
 }
 
 constexpr std::string_view kUnsupported[] = {
-    "offset",
-    "setback",
     "setbackPerEdge",
     "setbackToArea",
     "roofRidge",
@@ -52,10 +55,6 @@ constexpr std::string_view kUnsupported[] = {
     "scatter",
     "splitArea",
     "splitAndSetbackPerimeter",
-    "shapeL",
-    "shapeU",
-    "shapeO",
-    "innerRectangle",
     "trim",
     "taper",
     "mirror",
@@ -68,7 +67,6 @@ constexpr std::string_view kUnsupported[] = {
     "convexify",
     "cleanupGeometry",
     "deleteHoles",
-    "reverseNormals",
     "reduceGeometry",
     "resetGeometry",
     "rectify",
