@@ -19,6 +19,7 @@ packages=(
     nlohmann-json3-dev    # JSON, glTF
     libboost-dev libboost-math-dev # distributions
     libtinyobjloader-dev  # OBJ assets
+    libtinygltf-dev       # glTF 2.0 assets
     libgtest-dev libgmock-dev # tests
     libbenchmark-dev      # benchmarks
     fonts-dejavu-core     # captions on contact sheets

@@ -9,6 +9,7 @@
 #include "core/base/hash.h"
 #include "core/eval/assets.h"
 #include "core/eval/compiler.h"
+#include "core/eval/material_keys.h"
 #include "core/eval/op_table.h"
 #include "core/lang/parser.h"
 
@@ -381,6 +382,12 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
         out.sub = static_cast<uint16_t>(*sa);
         return out;
     }
+    if (int key = detail::FindMaterialKey(name); key >= 0) {  // material_keys.h
+        out.op = ExprOp::ShapeAttr;
+        out.sub = static_cast<uint16_t>(ShapeAttrId::Material);
+        out.index = key;
+        return out;
+    }
     if (size_t dot = name.find('.'); dot != std::string::npos) {
         auto imp = unit.imports.find(name.substr(0, dot));
         if (imp != unit.imports.end()) {
@@ -408,6 +415,10 @@ CExpr Compiler::CompileName(const Expr &e, int32_t u, const Scope &scope) {
 CExpr Compiler::CompileCall(const Expr &e, int32_t u, const Scope &scope) {
     if (scope.sample) {
         if (std::optional<CExpr> own = SampleFunction(e, *scope.sample)) return std::move(*own);
+    }
+    // The file functions (builtins_files.cpp), unless the file defines its own.
+    if (const FileFunctionSignature *file = FindFileFunction(e.text)) {
+        if (!units_[u].functions.count(e.text)) return CompileFileFunction(*file, e, u, scope);
     }
     CExpr out;
     out.loc = e.loc;
@@ -570,6 +581,7 @@ void Compiler::CompileItem(const SuccessorItem &item, int32_t u, const Scope &sc
 
 std::optional<Program> Compiler::Run(const lang::Module &main) {
     program_.path = main.path;
+    Library();
     LoadUnit(main, "", 0);
     // A file imported twice cites its rules once (its attrs once per alias).
     std::set<std::string> cited;
@@ -637,6 +649,10 @@ class Compiler::OpContext final : public OpCompiler {
         std::vector<std::string> &keys = c_.program_.reportKeys;
         if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
     }
+    int32_t Asset(const Expr &path, bool missingWarns) override {
+        return c_.LoadAsset(path, u_, "i()", missingWarns);
+    }
+    std::string Folder() const override { return c_.units_[u_].dir.string(); }
 
   private:
     Compiler &c_;
@@ -753,32 +769,36 @@ void Compiler::BindParams(OpCall &call, int32_t u, const Scope &scope, CItem &ou
     }
 }
 
-int32_t Compiler::LoadAsset(const Expr &a, int32_t u, const std::string &op) {
+int32_t Compiler::LoadAsset(const Expr &a, int32_t u, const std::string &op, bool missingWarns) {
     if (a.kind != Expr::Kind::String) {
         sink_.Error(a.loc, op + ": the asset path must be a string literal");
         return -1;
     }
-    // After the rule file's folder and the given roots, the object database
-    // shipped with Coniectura: i("assets/tuscan_column.obj") from any rule file.
-    std::vector<std::string> roots = options_.assetRoots;
-    roots.push_back(CONIECTURA_SOURCE_DIR);
-    std::string error;
-    std::string resolved = ResolveAssetPath(a.text, units_[u].dir.string(), roots, error);
-    if (!error.empty()) {
-        sink_.Error(a.loc, error);
+    AssetLibrary::Lookup l = Library().Get(a.text, units_[u].dir.string());
+    if (!l.asset) {
+        if (l.missing && missingWarns) {
+            sink_.Warning(a.loc, l.error + "; the shape keeps its geometry");
+        } else {
+            sink_.Error(a.loc, l.error);
+        }
         return -1;
     }
-    auto it = assetIds_.find(resolved);
+    auto it = assetIds_.find(l.asset->path);
     if (it == assetIds_.end()) {
-        std::shared_ptr<const Asset> asset = LoadObjAsset(resolved, a.text, error);
-        if (!asset) {
-            sink_.Error(a.loc, error);
-            return -1;
-        }
-        it = assetIds_.emplace(resolved, static_cast<int32_t>(program_.assets.size())).first;
-        program_.assets.push_back(std::move(asset));
+        it = assetIds_.emplace(l.asset->path, static_cast<int32_t>(program_.assets.size())).first;
+        program_.assets.push_back(std::move(l.asset));
     }
     return it->second;
+}
+
+const AssetLibrary &Compiler::Library() {
+    // After the rule file's folder and the given roots, the object database
+    // shipped with Coniectura: i("assets/tuscan_column.obj") from any rule file.
+    if (!program_.library) {
+        program_.library =
+            std::make_shared<AssetLibrary>(options_.assetRoots, CONIECTURA_SOURCE_DIR);
+    }
+    return *program_.library;
 }
 
 std::optional<CExpr> Compiler::Expression(const Expr &e, Program &program,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/base/diagnostics.h"
+#include "core/eval/builtins_files.h"
 #include "core/eval/compile.h"
 #include "core/eval/op_table.h"
 #include "core/eval/program.h"
@@ -71,6 +72,8 @@ class Compiler {
     CExpr CompileExpr(const Expr &e, int32_t unit, const Scope &scope);
     CExpr CompileName(const Expr &e, int32_t unit, const Scope &scope);
     CExpr CompileCall(const Expr &e, int32_t unit, const Scope &scope);
+    CExpr CompileFileFunction(const FileFunctionSignature &f, const Expr &e, int32_t unit,
+                              const Scope &scope);  // builtins_files.cpp
     CExpr SampleName(const Expr &e, const SampleNames &names);
     std::optional<CExpr> SampleFunction(const Expr &e, const SampleNames &names);
     void CompileSuccessor(const lang::Successor &s, int32_t unit, const Scope &scope,
@@ -81,7 +84,9 @@ class Compiler {
                    const Scope &scope, CItem &out);
     void BindParams(OpCall &call, int32_t unit, const Scope &scope, CItem &out);
     int32_t Symbol(const std::string &name);
-    int32_t LoadAsset(const Expr &path, int32_t u, const std::string &op);
+    int32_t LoadAsset(const Expr &path, int32_t u, const std::string &op,
+                      bool missingWarns = false);
+    const AssetLibrary &Library();
     int32_t AddSite(const FileLoc &loc, bool isCase, std::vector<double> probabilities,
                     std::vector<std::string> labels, const std::string &owner);
     std::string Keyword(const Expr &e) const;

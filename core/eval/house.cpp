@@ -201,7 +201,7 @@ void House::EmitLeaves(Derivation &tree, const FileLoc &loc) const {
                 leaf.geometry.kind = Geometry::Kind::Faces;
                 leaf.geometry.faces =
                     std::shared_ptr<const geom::FaceSet>(prog.assets[id], &prog.assets[id]->faces);
-                leaf.asset = id;
+                leaf.asset = prog.assets[id].get();
                 leaf.color = roomColors[room];
             }
             emit(room, window ? prog.windowSymbol : prog.doorSymbol, leaf);

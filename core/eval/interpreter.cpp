@@ -8,6 +8,7 @@
 #include "core/base/random.h"
 #include "core/eval/expr_semantics.h"
 #include "core/eval/house.h"
+#include "core/eval/material_keys.h"
 #include "core/eval/run.h"
 
 namespace coniectura::eval {
@@ -149,6 +150,7 @@ Value Evaluator::ShapeAttr(ShapeAttrId id, const Shape &s) {
     case ShapeAttrId::ColorG: return static_cast<double>(s.color.g);
     case ShapeAttrId::ColorB: return static_cast<double>(s.color.b);
     case ShapeAttrId::ColorA: return static_cast<double>(s.color.a);
+    case ShapeAttrId::Material: break;  // Eval: it needs the key
     }
     return 0.0;
 }
@@ -159,8 +161,13 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
     case ExprOp::Param: return f.params[e.index];
     case ExprOp::Attr:
     case ExprOp::Const: return AttrValue(e.index, s);
-    case ExprOp::ShapeAttr: return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
+    case ExprOp::ShapeAttr:
+        if (static_cast<ShapeAttrId>(e.sub) == ShapeAttrId::Material) {
+            return MaterialValue(s, e.index);
+        }
+        return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
     case ExprOp::Builtin: return Builtin(e, s, f);
+    case ExprOp::FileFunction: return FileFunction(e, s, f);
     case ExprOp::Call: {
         const CFunction &fn = prog_.functions[e.index];
         std::vector<Value> args;
@@ -217,7 +224,9 @@ size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
 // Successors and the shape tree
 
 Derivation::Derivation(const Program &p, const DeriveOptions &o, DeriveResult &r)
-    : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {}
+    : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {
+    eval.warnings = &r.violations;
+}
 
 Derivation::~Derivation() = default;
 
@@ -256,7 +265,8 @@ void Derivation::EmitLeaf(const Shape &s, int32_t node, const FileLoc &loc) {
         leaf.ruleLoc = loc.ToString();
     }
     leaf.color = s.color;
-    if (s.asset >= 0) leaf.asset = prog.assets[s.asset]->name;
+    leaf.material = s.material;
+    if (s.asset) leaf.asset = s.asset->name;
     leaf.scope = s.scope;
     leaf.initialShape = initialIndex;
     if (opt.buildMeshes) {

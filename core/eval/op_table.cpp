@@ -15,7 +15,7 @@ extern const OpSignature kTextureOp, kSetupProjectionOp, kProjectUVOp, kTileUVOp
     kScaleUVOp, kTranslateUVOp, kRotateUVOp, kNormalizeUVOp, kDeleteUVOp, kSetNormalsOp,
     kSoftenNormalsOp, kResetMaterialOp, kLabelOp;
 extern const OpSignature kInsertOp, kPrimitiveCubeOp, kPrimitiveQuadOp,  // ops_insert.cpp
-    kPrimitiveCylinderOp;
+    kPrimitiveCylinderOp, kPrimitiveDiskOp, kPrimitiveSphereOp, kPrimitiveConeOp;
 extern const OpSignature kPackOp;                                                 // ops_pack.cpp
 extern const OpSignature kSizeOp, kRoomOp, kConnectOp, kWindowOp, kAlongEdgesOp;  // ops_house.cpp
 
@@ -28,6 +28,7 @@ std::vector<const OpSignature *> RegisterOps() {
         &kSplitOp, &kCompOp,
         &kExtrudeOp, &kTOp, &kSOp, &kROp, &kCenterOp, &kAlignScopeToAxesOp, &kRotateScopeOp,
         &kPrimitiveCubeOp, &kPrimitiveQuadOp, &kPrimitiveCylinderOp, &kInsertOp,
+        &kPrimitiveDiskOp, &kPrimitiveSphereOp, &kPrimitiveConeOp,
         &kColorOp, &kSetOp, &kReportOp, &kPrintOp,
         &kRoofHipOp, &kRoofGableOp, &kRoofShedOp, &kRoofPyramidOp,
         // The house layout (paper 000): containers, size requests, rooms,
@@ -74,9 +75,6 @@ constexpr std::string_view kUnsupported[] = {
     "rectify",
     "modify",
     "footprint",
-    "primitiveCone",
-    "primitiveDisk",
-    "primitiveSphere",
     "inline",
     "union",
     "subtract",

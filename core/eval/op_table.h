@@ -92,6 +92,13 @@ class OpCompiler {
     virtual const Program &program() const = 0;
     // A report() key known at compile time (Program::reportKeys, first use).
     virtual void ReportKey(const std::string &key) = 0;
+    // The asset a string literal names, loaded once (an index into
+    // Program::assets), or -1: a missing file is a warning when
+    // `missingWarns` (CGA's i()), else an error; a refused path or an
+    // unreadable file is an error.
+    virtual int32_t Asset(const lang::Expr &path, bool missingWarns) = 0;
+    // The folder of the call's file: where its relative asset paths start.
+    virtual std::string Folder() const = 0;
 
   protected:
     ~OpCompiler() = default;

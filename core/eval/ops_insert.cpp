@@ -1,37 +1,121 @@
-// New geometry for the shape: i (an OBJ asset), primitiveCube, primitiveQuad,
-// primitiveCylinder.
+// New geometry for the shape: i (a geometry asset: OBJ, glTF, built-in) and
+// the primitives primitiveCube/Quad/Disk/Cylinder/Sphere/Cone.
 #include <algorithm>
 #include <cmath>
 
+#include "core/eval/assets.h"
 #include "core/eval/run.h"
+#include "core/geom/primitives.h"
 
 namespace coniectura::eval::detail {
 
 namespace {
 
-// ---------------------------------------------------------------------------
-// i("asset.obj" [, yUp|zUp])
-
-struct InsertArgs final : OpArgs {
-    int32_t asset = -1;  // index into Program::assets
-    bool zUp = false;    // the asset's z is our y
+// i()'s insertMode (CGA reference).
+enum class InsertMode : uint8_t {
+    AlignSizeAndPosition,
+    KeepSizeAndPosition,
+    KeepSizeAlignPosition
 };
 
-std::shared_ptr<const OpArgs> CompileInsert(const OpCall &call, OpCompiler &, CItem &) {
+// Fits geometry of natural extent `size` (low corner `low` in its own frame)
+// to the shape's scope as i() does. alignSizeAndPosition: the scope's
+// non-zero sizes stand; zero sizes are taken from the geometry (all three
+// zero: its size and position; two zero: scaled uniformly by the third, the
+// position along them scaled too; one zero: the mean scale of the other
+// two). keepSizeAndPosition: as with a point scope. keepSizeAlignPosition:
+// the geometry's size, centred in the scope's x and z, lying on y = 0.
+void FitToScope(Scope &scope, const glm::dvec3 &size, const glm::dvec3 &low, InsertMode mode) {
+    glm::dvec3 &s = scope.size;
+    if (mode == InsertMode::KeepSizeAlignPosition) {
+        scope.origin += scope.axes * glm::dvec3((s.x - size.x) / 2, 0, (s.z - size.z) / 2);
+        s = size;
+        return;
+    }
+    if (mode == InsertMode::KeepSizeAndPosition) s = glm::dvec3(0);
+    int zeros = (s.x == 0) + (s.y == 0) + (s.z == 0);
+    if (zeros == 3) {
+        s = size;
+        scope.origin += scope.axes * low;
+    } else if (zeros == 2) {
+        int k = s.x != 0 ? 0 : s.y != 0 ? 1 : 2;
+        double f = size[k] > 0 ? s[k] / size[k] : 1.0;
+        for (int a = 0; a < 3; ++a) {
+            if (a == k) continue;
+            s[a] = f * size[a];
+            scope.origin += scope.axes[a] * (f * low[a]);
+        }
+    } else if (zeros == 1) {
+        int k = s.x == 0 ? 0 : s.y == 0 ? 1 : 2;
+        double sum = 0;
+        int n = 0;
+        for (int a = 0; a < 3; ++a) {
+            if (a != k && size[a] > 0) sum += s[a] / size[a], ++n;
+        }
+        s[k] = (n ? sum / n : 1.0) * size[k];
+    }
+}
+
+// ---------------------------------------------------------------------------
+// i(path [, yUp|zUp [, insertMode [, cleanupMode]]])
+
+struct InsertArgs final : OpArgs {
+    bool computed = false;  // the path is an expression (item.args[0])
+    int32_t asset = -1;     // a literal path: index into Program::assets (-1: missing)
+    std::string folder;     // a computed path: the rule file's folder
+    bool zUp = false;       // the asset's z is our y
+    InsertMode mode = InsertMode::AlignSizeAndPosition;
+};
+
+std::shared_ptr<const OpArgs> CompileInsert(const OpCall &call, OpCompiler &c, CItem &out) {
     auto args = std::make_shared<InsertArgs>();
-    args->asset = call.params[0].asset;
+    const lang::Expr &path = *call.params[0].expr;
+    if (path.kind == lang::Expr::Kind::String) {
+        args->asset = c.Asset(path, true);
+    } else {
+        args->computed = true;
+        args->folder = c.Folder();
+        out.args.insert(out.args.begin(), c.Expression(path));
+    }
     args->zUp = call.params[1].keyword == 1;
+    if (call.params[2].keyword >= 0) args->mode = static_cast<InsertMode>(call.params[2].keyword);
     return args;
+}
+
+// The asset a computed path names; null (warned) when the file is missing.
+const Asset *ComputedAsset(const CItem &item, const InsertArgs &args, Shape &cur, OpEnv &env) {
+    Value v = env.Eval(item.args[0], cur);
+    const std::string *path = std::get_if<std::string>(&v);
+    if (!path) Fail(item.args[0].loc, std::string("i(): expected a path, found a ") + TypeName(v));
+    if (path->empty()) {
+        WarnOnce(&env.tree.res.violations, item.loc,
+                 "i(): the asset path is empty; the shape keeps its geometry");
+        return nullptr;
+    }
+    AssetLibrary::Lookup l = env.tree.prog.library->Get(*path, args.folder);
+    if (l.asset) return l.asset.get();
+    if (!l.missing) Fail(item.loc, "i(): " + l.error);
+    WarnOnce(&env.tree.res.violations, item.loc,
+             "i(): " + l.error + "; the shape keeps its geometry");
+    return nullptr;
 }
 
 void RunInsert(const CItem &item, Shape &cur, OpEnv &env) {
     const InsertArgs &args = ArgsOf<InsertArgs>(item);
-    const std::shared_ptr<const Asset> &asset = env.tree.prog.assets[args.asset];
-    glm::dvec3 size = asset->size;
-    if (args.zUp) std::swap(size.y, size.z);
-    for (int a = 0; a < 3; ++a) {
-        if (cur.scope.size[a] == 0) cur.scope.size[a] = size[a];
+    const Asset *asset = nullptr;
+    if (args.computed) {
+        asset = ComputedAsset(item, args, cur, env);
+    } else if (args.asset >= 0) {
+        asset = env.tree.prog.assets[args.asset].get();
     }
+    if (!asset) return;  // missing: warned; the shape keeps its geometry
+    glm::dvec3 size = asset->size, low = asset->origin;
+    if (args.zUp) {
+        // Turned -90 degrees about x: (x, y, z) becomes (x, z, -y).
+        size = glm::dvec3(size.x, size.z, size.y);
+        low = glm::dvec3(low.x, low.z, -(asset->origin.y + asset->size.y));
+    }
+    FitToScope(cur.scope, size, low, args.mode);
     if (args.zUp) {
         geom::FaceSet set = asset->faces;
         for (auto &face : set.faces) {
@@ -40,67 +124,169 @@ void RunInsert(const CItem &item, Shape &cur, OpEnv &env) {
         cur.geometry = Geometry::MakeFaces(std::move(set));
     } else {
         cur.geometry.kind = Geometry::Kind::Faces;
-        cur.geometry.faces = std::shared_ptr<const geom::FaceSet>(asset, &asset->faces);
+        // Aliases the asset the program owns: shapes share its faces.
+        cur.geometry.faces = std::shared_ptr<const geom::FaceSet>(
+            std::shared_ptr<const geom::FaceSet>(), &asset->faces);
     }
-    cur.asset = args.asset;
+    if (asset->hasColor) cur.color = asset->color;
+    cur.asset = asset;
 }
 
 // ---------------------------------------------------------------------------
-// primitiveCube(), primitiveQuad(), primitiveCylinder([sides [, radius, height]])
+// The primitives: without sizes fitted to the scope as i() fits a unit
+// asset; with sizes, of those sizes, centred in the scope's x and z, lying
+// on y = 0.
 
-void RunPrimitiveCube(const CItem &, Shape &cur, OpEnv &) {
-    cur.geometry = Geometry::MakeBox();
+// A count argument (sides, vertices, divisions): a whole number from 3 to 1024.
+int Count(const CItem &item, size_t i, int fallback, Shape &cur, OpEnv &env, const char *what) {
+    if (item.args.size() <= i) return fallback;
+    double n = env.Num(item.args[i], cur, what);
+    if (!(n >= 3 && n <= 1024)) {
+        Fail(item.args[i].loc, std::string(item.op->name) + "(): " + what +
+                                   " must be 3 to 1024, found " + ToString(Value(n)));
+    }
+    return static_cast<int>(n);
 }
 
-void RunPrimitiveQuad(const CItem &, Shape &cur, OpEnv &) {
-    cur.scope.size.z = 0;
-    cur.geometry = Geometry::MakeRect(2);
+// A size argument: a finite number > 0.
+double Length(const CItem &item, size_t i, Shape &cur, OpEnv &env, const char *what) {
+    double v = env.Num(item.args[i], cur, what);
+    if (!(v > 0) || !std::isfinite(v)) {
+        Fail(item.args[i].loc, std::string(item.op->name) + "(): " + what +
+                                   " must be a number > 0, found " + ToString(Value(v)));
+    }
+    return v;
 }
 
-geom::FaceSet UnitCylinder(int sides) {
-    geom::FaceSet set;
-    std::vector<glm::dvec3> top, bottom;
-    for (int i = 0; i < sides; ++i) {
-        double a = 2 * 3.14159265358979323846 * i / sides;
-        double x = 0.5 + 0.5 * std::cos(a), z = 0.5 - 0.5 * std::sin(a);
-        top.emplace_back(x, 1, z);
-        bottom.emplace_back(x, 0, z);
+// Places a primitive of natural size `size`: fitted, or of that size when `sized`.
+void PlacePrimitive(Shape &cur, Geometry g, const glm::dvec3 &size, bool sized) {
+    FitToScope(cur.scope, size, glm::dvec3(0),
+               sized ? InsertMode::KeepSizeAlignPosition : InsertMode::AlignSizeAndPosition);
+    cur.geometry = std::move(g);
+    cur.asset = nullptr;
+}
+
+// A flat primitive lies in the plane of the scope's two non-zero sizes when
+// exactly one is zero, else in the xz plane.
+int FlatAxis(const Scope &scope) {
+    const glm::dvec3 &s = scope.size;
+    if ((s.x == 0) + (s.y == 0) + (s.z == 0) != 1) return 1;
+    return s.x == 0 ? 0 : s.y == 0 ? 1 : 2;
+}
+
+// A flat primitive of sizes (u, v) on the two axes other than `flat`, centred
+// in them, or fitted to the scope when not `sized`.
+void PlaceFlat(Shape &cur, Geometry g, int flat, double u, double v, bool sized) {
+    glm::dvec3 size(1.0);
+    size[flat] = 0;
+    if (!sized) return PlacePrimitive(cur, std::move(g), size, false);
+    int a = flat == 0 ? 1 : 0, b = flat == 2 ? 1 : 2;
+    glm::dvec3 shift(0.0);
+    shift[a] = (cur.scope.size[a] - u) / 2;
+    shift[b] = (cur.scope.size[b] - v) / 2;
+    cur.scope.origin += cur.scope.axes * shift;
+    cur.scope.size[a] = u;
+    cur.scope.size[b] = v;
+    cur.scope.size[flat] = 0;
+    cur.geometry = std::move(g);
+    cur.asset = nullptr;
+}
+
+void RunPrimitiveCube(const CItem &item, Shape &cur, OpEnv &env) {
+    if (item.args.empty()) return PlacePrimitive(cur, Geometry::MakeBox(), glm::dvec3(1), false);
+    glm::dvec3 size(Length(item, 0, cur, env, "width"), Length(item, 1, cur, env, "height"),
+                    Length(item, 2, cur, env, "depth"));
+    PlacePrimitive(cur, Geometry::MakeBox(), size, true);
+}
+
+void RunPrimitiveQuad(const CItem &item, Shape &cur, OpEnv &env) {
+    int flat = FlatAxis(cur.scope);
+    bool sized = !item.args.empty();
+    double u = sized ? Length(item, 0, cur, env, "width") : 1;
+    double v = sized ? Length(item, 1, cur, env, "length") : 1;
+    PlaceFlat(cur, Geometry::MakeRect(flat), flat, u, v, sized);
+}
+
+void RunPrimitiveDisk(const CItem &item, Shape &cur, OpEnv &env) {
+    int flat = FlatAxis(cur.scope);
+    int n = Count(item, 0, 16, cur, env, "nVertices");
+    bool sized = item.args.size() == 2;
+    double d = sized ? 2 * Length(item, 1, cur, env, "radius") : 1;
+    PlaceFlat(cur, Geometry::MakeFaces(geom::UnitDisk(n, flat)), flat, d, d, sized);
+}
+
+// primitiveCylinder and primitiveCone: (count [, radius, height]).
+void PlaceRound(const CItem &item, Shape &cur, OpEnv &env, const char *count,
+                geom::FaceSet (*make)(int)) {
+    int n = Count(item, 0, 16, cur, env, count);
+    bool sized = item.args.size() == 3;
+    glm::dvec3 size(1.0);
+    if (sized) {
+        double d = 2 * Length(item, 1, cur, env, "radius");
+        size = glm::dvec3(d, Length(item, 2, cur, env, "height"), d);
     }
-    for (int i = 0; i < sides; ++i) {
-        int j = (i + 1) % sides;
-        set.faces.push_back({bottom[i], bottom[j], top[j], top[i]});
-    }
-    set.faces.push_back(top);
-    std::reverse(bottom.begin(), bottom.end());
-    set.faces.push_back(bottom);
-    return set;
+    PlacePrimitive(cur, Geometry::MakeFaces(make(n)), size, sized);
 }
 
 void RunPrimitiveCylinder(const CItem &item, Shape &cur, OpEnv &env) {
-    int sides = 16;
-    if (!item.args.empty()) {
-        double n = env.Num(item.args[0], cur, "primitiveCylinder sides");
-        if (!(n >= 3 && n <= 1024)) Fail(item.loc, "primitiveCylinder(): sides must be 3 to 1024");
-        sides = static_cast<int>(n);
+    PlaceRound(item, cur, env, "nVertices", geom::UnitCylinder);
+}
+
+void RunPrimitiveCone(const CItem &item, Shape &cur, OpEnv &env) {
+    PlaceRound(item, cur, env, "sides", geom::UnitCone);
+}
+
+void RunPrimitiveSphere(const CItem &item, Shape &cur, OpEnv &env) {
+    int sides = Count(item, 0, 16, cur, env, "sides");
+    int divisions = Count(item, 1, 16, cur, env, "divisions");
+    bool sized = item.args.size() == 3;
+    double d = sized ? 2 * Length(item, 2, cur, env, "radius") : 1;
+    PlacePrimitive(cur, Geometry::MakeFaces(geom::UnitSphere(sides, divisions)), glm::dvec3(d),
+                   sized);
+}
+
+// Arities the reference lists beyond "up to n": primitiveCube takes 0 or 3.
+std::shared_ptr<const OpArgs> CheckArity(const OpCall &call, OpCompiler &c, CItem &) {
+    size_t n = call.item.args.size();
+    std::string_view name = call.sig.name;
+    std::string_view allowed;
+    if (name == "primitiveCube" && n != 0 && n != 3) allowed = "0 or 3 arguments";
+    if (name == "primitiveQuad" && n == 1) allowed = "0 or 2 arguments";
+    if ((name == "primitiveCylinder" || name == "primitiveCone") && n == 2)
+        allowed = "0, 1 or 3 arguments";
+    if (name == "primitiveSphere" && n == 1) allowed = "0, 2 or 3 arguments";
+    if (!allowed.empty()) {
+        c.Error(call.item.loc, std::string(name) + "() takes " + std::string(allowed) + " (" +
+                                   std::string(call.sig.usage) + "), found " + std::to_string(n));
     }
-    if (item.args.size() == 3) {
-        double r = env.Num(item.args[1], cur, "radius"), h = env.Num(item.args[2], cur, "height");
-        if (!(r > 0) || !(h > 0))
-            Fail(item.loc, "primitiveCylinder(): radius and height must be > 0");
-        cur.scope.size = glm::dvec3(2 * r, h, 2 * r);
-    } else if (item.args.size() == 2) {
-        Fail(item.loc, "primitiveCylinder() takes sides, or sides, radius and height");
-    }
-    cur.geometry = Geometry::MakeFaces(UnitCylinder(sides));
+    return nullptr;
 }
 
 constexpr std::string_view kUpAxes[] = {"yUp", "zUp"};
+constexpr std::string_view kInsertModes[] = {"alignSizeAndPosition", "keepSizeAndPosition",
+                                             "keepSizeAlignPosition"};
+constexpr std::string_view kCleanupModes[] = {"numericalCleanup", "noCleanup"};
 constexpr ParamSpec kInsertParams[] = {
-    {ParamKind::Asset},
+    {ParamKind::Raw},
     {ParamKind::Keyword, true, "an up axis", kUpAxes},
+    {ParamKind::Keyword, true, "an insert mode", kInsertModes},
+    {ParamKind::Keyword, true, "a cleanup mode", kCleanupModes},
 };
-constexpr ParamSpec kCylinderParams[] = {
+constexpr ParamSpec kThreeParams[] = {
     {ParamKind::Expr, true}, {ParamKind::Expr, true}, {ParamKind::Expr, true}};
+
+constexpr OpSignature Primitive(std::string_view name, int maxArgs, std::string_view usage,
+                                RunStep run) {
+    return {name,
+            0,
+            maxArgs,
+            BlockKind::None,
+            std::span(kThreeParams, maxArgs),
+            usage,
+            MeasureRole::Replay,
+            CheckArity,
+            run};
+}
 
 }  // namespace
 
@@ -110,29 +296,29 @@ namespace coniectura::eval {
 
 using namespace detail;  // the steps above
 
-extern const OpSignature kInsertOp{"i",
-                                   1,
-                                   2,
-                                   BlockKind::None,
-                                   kInsertParams,
-                                   "i(\"asset.obj\" [, yUp|zUp])",
-                                   MeasureRole::Skip,
-                                   CompileInsert,
-                                   RunInsert};
-extern const OpSignature kPrimitiveCubeOp{"primitiveCube",     0,       0,
-                                          BlockKind::None,     {},      "primitiveCube()",
-                                          MeasureRole::Replay, nullptr, RunPrimitiveCube};
-extern const OpSignature kPrimitiveQuadOp{"primitiveQuad",     0,       0,
-                                          BlockKind::None,     {},      "primitiveQuad()",
-                                          MeasureRole::Replay, nullptr, RunPrimitiveQuad};
-extern const OpSignature kPrimitiveCylinderOp{"primitiveCylinder",
-                                              0,
-                                              3,
-                                              BlockKind::None,
-                                              kCylinderParams,
-                                              "primitiveCylinder([sides [, radius, height]])",
-                                              MeasureRole::Replay,
-                                              nullptr,
-                                              RunPrimitiveCylinder};
+extern const OpSignature kInsertOp{
+    "i",
+    1,
+    4,
+    BlockKind::None,
+    kInsertParams,
+    "i(path [, yUp|zUp [, alignSizeAndPosition|keepSizeAndPosition|keepSizeAlignPosition "
+    "[, numericalCleanup|noCleanup]]])",
+    MeasureRole::Skip,
+    CompileInsert,
+    RunInsert};
+extern const OpSignature kPrimitiveCubeOp =
+    Primitive("primitiveCube", 3, "primitiveCube([width, height, depth])", RunPrimitiveCube);
+extern const OpSignature kPrimitiveQuadOp =
+    Primitive("primitiveQuad", 2, "primitiveQuad([width, length])", RunPrimitiveQuad);
+extern const OpSignature kPrimitiveDiskOp =
+    Primitive("primitiveDisk", 2, "primitiveDisk([nVertices [, radius]])", RunPrimitiveDisk);
+extern const OpSignature kPrimitiveCylinderOp =
+    Primitive("primitiveCylinder", 3, "primitiveCylinder([nVertices [, radius, height]])",
+              RunPrimitiveCylinder);
+extern const OpSignature kPrimitiveSphereOp = Primitive(
+    "primitiveSphere", 3, "primitiveSphere([sides, divisions [, radius]])", RunPrimitiveSphere);
+extern const OpSignature kPrimitiveConeOp =
+    Primitive("primitiveCone", 3, "primitiveCone([sides [, radius, height]])", RunPrimitiveCone);
 
 }  // namespace coniectura::eval

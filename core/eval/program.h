@@ -20,14 +20,16 @@ namespace coniectura::eval {
 using base::FileLoc;
 
 enum class ExprOp : uint8_t {
-    Literal,    // literal
-    Param,      // index: parameter of the running rule or function
-    Attr,       // index: attr slot
-    Const,      // index: const slot
-    ShapeAttr,  // sub: ShapeAttrId
-    Builtin,    // sub: BuiltinId; kids: arguments
-    Call,       // index: function; kids: arguments
-    Relative,   // kids[0] times the scope size of the argument's axis (sub)
+    Literal,       // literal
+    Param,         // index: parameter of the running rule or function
+    Attr,          // index: attr slot
+    Const,         // index: const slot
+    ShapeAttr,     // sub: ShapeAttrId
+    Builtin,       // sub: BuiltinId; kids: arguments
+    Call,          // index: function; kids: arguments
+    FileFunction,  // sub: FileFunctionId (builtins_files.h); kids: arguments; literal: the
+                   // rule file's folder; site: fileRandom's choice site (a literal query)
+    Relative,      // kids[0] times the scope size of the argument's axis (sub)
     Neg,
     Not,
     Plus,
@@ -75,6 +77,7 @@ enum class ShapeAttrId : uint16_t {
     ColorG,
     ColorB,
     ColorA,
+    Material,  // CExpr::index: a material key (material_keys.h)
 };
 
 enum class BuiltinId : uint16_t {
@@ -121,6 +124,7 @@ struct CExpr {
 
 struct CSuccessor;
 struct OpSignature;  // op_table.h
+class AssetLibrary;  // assets.h
 struct OpArgs;       // op_table.h
 
 struct CItem {
@@ -182,12 +186,18 @@ struct Symbol {
     uint64_t hash = 0;  // base::HashString(name)
 };
 
-// A loaded OBJ asset, normalised to its own bounding box.
+// A loaded geometry asset (OBJ, glTF 2.0 or a builtin: primitive),
+// normalised to its own bounding box.
 struct Asset {
-    std::string path;     // as resolved on disk
-    std::string name;     // as written in the rule file (what exports record)
-    glm::dvec3 size{0};   // the asset's own extent (metres)
-    geom::FaceSet faces;  // normalised to [0,1]^3 of its bounding box
+    std::string path;      // as resolved on disk ("builtin:cube" for a built-in)
+    std::string name;      // as written in the rule file (what exports record)
+    glm::dvec3 origin{0};  // the low corner of its bounding box, in its own coordinates
+    glm::dvec3 size{0};    // the asset's own extent (metres)
+    geom::FaceSet faces;   // normalised to [0,1]^3 of its bounding box
+    // Its first material (OBJ's MTL Kd and d, glTF's baseColorFactor), if it has one.
+    bool hasColor = false;
+    glm::vec4 color{1.0f};
+    std::string colormap;  // the texture file its material names, as written there
 };
 
 // What a declaration of a rule file cites or says about itself, for the
@@ -210,6 +220,9 @@ struct Program {
     std::vector<Symbol> symbols;
     std::vector<ChoiceSite> sites;
     std::vector<std::shared_ptr<const Asset>> assets;
+    // Where computed asset paths and the file functions look, and what they
+    // have read so far (thread-safe; never null in a compiled program).
+    std::shared_ptr<const AssetLibrary> library;
     std::map<std::string, int32_t> attrByName;  // qualified name -> slot
     std::multimap<std::string, int32_t> rulesByName;
     std::string startRule;                // the @StartRule, or empty

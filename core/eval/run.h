@@ -30,6 +30,16 @@ struct EvalError {
     throw EvalError{loc, std::move(message)};
 }
 
+// A warning of the derivation, once per place and text (CGA's missing assets:
+// generation goes on).
+inline void WarnOnce(std::vector<base::Diagnostic> *to, const FileLoc &loc, std::string message) {
+    if (!to) return;
+    for (const base::Diagnostic &d : *to) {
+        if (d.loc == loc && d.message == message) return;
+    }
+    to->push_back({base::Severity::Warning, loc, std::move(message)});
+}
+
 using Node = KeyNode;
 
 using AttrSets = std::vector<std::pair<int32_t, Value>>;
@@ -82,7 +92,8 @@ struct Shape {
     Scope scope;
     Geometry geometry;
     glm::vec4 color{1.0f};
-    int32_t asset = -1;
+    std::shared_ptr<const geom::Material> material;  // set(material.…); null: the defaults
+    const Asset *asset = nullptr;  // the inserted asset (owned by the program)
     base::RandomStream rng;
     int32_t splitIndex = 0, splitTotal = 0, compIndex = 0, compTotal = 0;
     std::shared_ptr<const AttrSets> sets;         // set(attr, v), inherited by successors
@@ -206,8 +217,13 @@ class Evaluator {
     void LeaveRule() { --depth_; }
     uint64_t shapeSeed() const { return shapeSeed_; }
 
+    // Where the derivation's warnings go (missing assets); may be null.
+    std::vector<base::Diagnostic> *warnings = nullptr;
+
   private:
     Value Builtin(const CExpr &e, Shape &s, const Frame &f);
+    // builtins_files.cpp
+    Value FileFunction(const CExpr &e, Shape &s, const Frame &f);
     Value ShapeAttr(ShapeAttrId id, const Shape &s);
     void EvaluateAttr(int32_t slot);
 

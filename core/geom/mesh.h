@@ -7,6 +7,9 @@
 
 #include <glm/glm.hpp>
 
+#include <memory>
+
+#include "core/geom/material.h"
 #include "core/geom/scope.h"
 
 namespace coniectura::geom {
@@ -34,6 +37,8 @@ struct Leaf {
     std::string ruleLoc;    // "file:line:col" of the rule (or successor) that made it
     glm::vec4 color{1.0f};  // RGBA in [0,1], sRGB-encoded as written in the rules ("#rrggbb")
     std::string asset;      // inserted asset path, empty for built geometry
+    // Its material beyond colour and opacity (set(material.…)); null: the defaults.
+    std::shared_ptr<const Material> material;
     Scope scope;
     int initialShape = 0;  // index into Model::initialShapes
     uint32_t firstVertex = 0, vertexCount = 0;

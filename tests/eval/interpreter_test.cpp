@@ -170,7 +170,7 @@ TEST(Interpreter, ChoicesAreRecordedBySite) {
     }
 }
 
-TEST(Interpreter, InsertedAssetsKeepTheirSizeOnZeroScopeAxes) {
+TEST(Interpreter, InsertedAssetsTakeTheMeanScaleOnOneZeroScopeAxis) {
     base::DiagnosticSink sink;
     std::optional<Program> p =
         LoadProgram(std::string(CONIECTURA_SOURCE_DIR) + "/rules/paper/listing2.cga", sink);
@@ -185,7 +185,9 @@ TEST(Interpreter, InsertedAssetsKeepTheirSizeOnZeroScopeAxes) {
             ++windows;
             EXPECT_DOUBLE_EQ(l.scope.size.x, 2);
             EXPECT_DOUBLE_EQ(l.scope.size.y, 1.5);
-            EXPECT_NEAR(l.scope.size.z, 0.12, 1e-6);  // the asset's own depth
+            // The asset is 1.2 x 1.5 x 0.12: the zero depth takes the mean
+            // scale of width and height (CGA reference, i()): (2/1.2 + 1.5/1.5)/2 * 0.12.
+            EXPECT_NEAR(l.scope.size.z, (2 / 1.2 + 1.0) / 2 * 0.12, 1e-6);
             EXPECT_FALSE(l.asset.empty());
         }
         doors += l.label == "Door";
