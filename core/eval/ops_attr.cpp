@@ -1,5 +1,6 @@
 // Colour, attributes and output: color, set, report, print; and the texturing
 // operations, accepted and ignored (Coniectura renders colours, not textures).
+#include "core/eval/material_keys.h"
 #include "core/eval/run.h"
 
 namespace coniectura::eval::detail {
@@ -52,8 +53,9 @@ void RunColor(const CItem &item, Shape &cur, OpEnv &env) {
 // set(attr, value), set(material.color.r|g|b|material.opacity, value)
 
 struct SetArgs final : OpArgs {
-    int32_t slot = -1;     // the attr, or
-    int32_t channel = -1;  // 0 to 3: r, g, b, opacity
+    int32_t slot = -1;      // the attr, or
+    int32_t channel = -1;   // 0 to 3: r, g, b, opacity, or
+    int32_t material = -1;  // another material key (material_keys.h)
 };
 
 std::shared_ptr<const OpArgs> CompileSet(const OpCall &call, OpCompiler &c, CItem &) {
@@ -66,11 +68,13 @@ std::shared_ptr<const OpArgs> CompileSet(const OpCall &call, OpCompiler &c, CIte
         if (target == kChannels[k]) args->channel = k;
     }
     if (args->channel >= 0) return args;
+    args->material = FindMaterialKey(target);
+    if (args->material >= 0) return args;
     std::optional<int32_t> slot = c.AttrSlot(target);
     if (!slot) {
         c.Error(a.loc,
-                "set(): expected an attr or material.color.r/g/b "
-                "or material.opacity, found '" +
+                "set(): expected an attr or a material attribute (material.color.r, "
+                "material.shininess, material.colormap.su, …), found '" +
                     (target.empty() ? std::string("an expression") : target) + "'");
         return args;
     }
@@ -90,6 +94,8 @@ void RunSet(const CItem &item, Shape &cur, OpEnv &env) {
         cur.color[args.channel] = static_cast<float>(v);
         return;
     }
+    if (args.material >= 0)
+        return SetMaterialValue(cur, args.material, env.Eval(item.args[0], cur), item.loc);
     Value v = env.Eval(item.args[0], cur);
     const Value &old = env.eval.AttrValue(args.slot, cur);
     if (old.index() != v.index()) {
@@ -130,7 +136,20 @@ void RunPrint(const CItem &item, Shape &cur, OpEnv &env) {
 }
 
 // ---------------------------------------------------------------------------
-// Texturing: accepted with a warning, nothing run.
+// texture("file"): set(material.colormap, "file"); resetMaterial(): the defaults.
+
+void RunTexture(const CItem &item, Shape &cur, OpEnv &env) {
+    SetMaterialValue(cur, FindMaterialKey("material.colormap"), env.Eval(item.args[0], cur),
+                     item.loc);
+}
+
+void RunResetMaterial(const CItem &, Shape &cur, OpEnv &) {
+    cur.color = glm::vec4(1.0f);
+    cur.material = nullptr;
+}
+
+// ---------------------------------------------------------------------------
+// The UV operations: accepted with a warning, nothing run.
 
 std::shared_ptr<const OpArgs> CompileIgnored(const OpCall &call, OpCompiler &c, CItem &) {
     c.Warning(call.item.loc, std::string(call.sig.name) +
@@ -185,7 +204,9 @@ extern const OpSignature kPrintOp{
     nullptr, RunPrint};
 
 // Texturing changes no geometry; Coniectura renders colours only.
-extern const OpSignature kTextureOp = Ignored("texture", 1, 1, "texture(\"file\")");
+extern const OpSignature kTextureOp{
+    "texture",           1,       1,         BlockKind::None, kPrintParams, "texture(\"file\")",
+    MeasureRole::Replay, nullptr, RunTexture};
 extern const OpSignature kSetupProjectionOp =
     Ignored("setupProjection", 0, kMany, "setupProjection(…)");
 extern const OpSignature kProjectUVOp = Ignored("projectUV", 1, 1, "projectUV(uvSet)");
@@ -197,7 +218,9 @@ extern const OpSignature kNormalizeUVOp = Ignored("normalizeUV", 0, kMany, "norm
 extern const OpSignature kDeleteUVOp = Ignored("deleteUV", 0, kMany, "deleteUV(…)");
 extern const OpSignature kSetNormalsOp = Ignored("setNormals", 0, kMany, "setNormals(…)");
 extern const OpSignature kSoftenNormalsOp = Ignored("softenNormals", 0, kMany, "softenNormals(…)");
-extern const OpSignature kResetMaterialOp = Ignored("resetMaterial", 0, 0, "resetMaterial()");
+extern const OpSignature kResetMaterialOp{"resetMaterial",     0,       0,
+                                          BlockKind::None,     {},      "resetMaterial()",
+                                          MeasureRole::Replay, nullptr, RunResetMaterial};
 extern const OpSignature kLabelOp = Ignored("label", 1, 1, "label(\"name\")");
 
 }  // namespace coniectura::eval

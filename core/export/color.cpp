@@ -51,4 +51,23 @@ int ColorTable::Add(const glm::vec4 &c) {
     return it->second;
 }
 
+int LookTable::Add(const glm::vec4 &c, const geom::Material *m) {
+    static const geom::Material kDefaults;
+    int color = colors_.Add(c);
+    int material = -1;
+    if (m && !(*m == kDefaults)) {
+        for (size_t i = 0; i < materials_.size() && material < 0; ++i) {
+            if (*materials_[i] == *m) material = static_cast<int>(i);
+        }
+        if (material < 0) {
+            material = static_cast<int>(materials_.size());
+            materials_.push_back(m);
+        }
+    }
+    auto [it, added] = index_.try_emplace({color, material}, static_cast<int>(looks_.size()));
+    if (added)
+        looks_.push_back({colors_.Colors()[color], material < 0 ? nullptr : materials_[material]});
+    return it->second;
+}
+
 }  // namespace coniectura::exporter

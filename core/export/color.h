@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/geom/material.h"
+
 namespace coniectura::exporter {
 
 // `c` with every channel clamped to [0,1]; NaN becomes 0 and -0 becomes +0, so equal
@@ -36,6 +38,25 @@ class ColorTable {
   private:
     std::vector<glm::vec4> colors_;
     std::map<std::array<uint32_t, 4>, int> index_;
+};
+
+// Distinct looks (a colour and a material) in first-use order: the material table of an
+// export. A null material, or one equal to the defaults, is the defaults (nullptr in
+// Looks()), so models that set no material export as before.
+class LookTable {
+  public:
+    struct Look {
+        glm::vec4 color;                 // clamped
+        const geom::Material *material;  // null: the defaults; owned by the model
+    };
+    int Add(const glm::vec4 &c, const geom::Material *m);
+    const std::vector<Look> &Looks() const { return looks_; }
+
+  private:
+    ColorTable colors_;
+    std::vector<const geom::Material *> materials_;  // distinct by value
+    std::map<std::pair<int, int>, int> index_;       // (colour, material) -> look
+    std::vector<Look> looks_;
 };
 
 }  // namespace coniectura::exporter

@@ -55,18 +55,49 @@ Json AttrValue(const geom::NamedValue &attr) {
     return std::visit([](const auto &v) { return Json(v); }, attr.value);
 }
 
-Json Material(const glm::vec4 &srgb) {
+// What glTF has no field for (CGA's Phong terms, shader, texture channels with their
+// placement), as the material's extras.
+Json MaterialExtras(const geom::Material &mat) {
+    auto rgb = [](const glm::dvec3 &c) { return Json::array({c.r, c.g, c.b}); };
+    Json x;
+    x["shader"] = mat.shader;
+    x["ambient"] = rgb(mat.ambient);
+    x["specular"] = rgb(mat.specular);
+    x["shininess"] = mat.shininess;
+    x["reflectivity"] = mat.reflectivity;
+    x["bumpValue"] = mat.bumpValue;
+    Json maps = Json::object();
+    for (size_t i = 0; i < mat.maps.size(); ++i) {
+        const geom::TextureMap &t = mat.maps[i];
+        if (t.file.empty()) continue;
+        maps[std::string(geom::kTextureChannels[i])] = {
+            {"file", t.file}, {"su", t.su}, {"sv", t.sv}, {"tu", t.tu}, {"tv", t.tv}, {"rw", t.rw}};
+    }
+    if (!maps.empty()) x["maps"] = std::move(maps);
+    return x;
+}
+
+Json Material(const LookTable::Look &look) {
+    static const geom::Material kDefaults;
+    const glm::vec4 &srgb = look.color;
+    const geom::Material &mat = look.material ? *look.material : kDefaults;
     Json pbr;
     pbr["baseColorFactor"] = Json::array({SrgbToLinear(srgb.r), SrgbToLinear(srgb.g),
                                           SrgbToLinear(srgb.b), static_cast<double>(srgb.a)});
-    pbr["metallicFactor"] = 0.0;
-    pbr["roughnessFactor"] = 1.0;
+    pbr["metallicFactor"] = mat.metallic;
+    pbr["roughnessFactor"] = mat.roughness;
     Json m;
-    m["name"] = ColorHex(srgb);
+    m["name"] = mat.name.empty() ? ColorHex(srgb) : mat.name;
     m["pbrMetallicRoughness"] = std::move(pbr);
+    if (mat.emissive != glm::dvec3(0.0)) {
+        m["emissiveFactor"] =
+            Json::array({SrgbToLinear(mat.emissive.r), SrgbToLinear(mat.emissive.g),
+                         SrgbToLinear(mat.emissive.b)});
+    }
     if (srgb.a < 1.0f) m["alphaMode"] = "BLEND";
-    // Facades, tiles and roofs are single faces: visible from both sides.
-    m["doubleSided"] = true;
+    // Facades, tiles and roofs are single faces: visible from both sides (CGA's default).
+    m["doubleSided"] = mat.doubleSided;
+    if (look.material) m["extras"] = MaterialExtras(mat);
     return m;
 }
 
@@ -182,7 +213,7 @@ std::string WriteGlb(const geom::Model &model) {
 
     // Roots take the first node indices, leaves follow in derivation order.
     GeometryWriter writer;
-    ColorTable colors;
+    LookTable looks;
     Json sceneNodes = Json::array();
     for (size_t s = 0; s < shapeCount; ++s) sceneNodes.push_back(s);
     std::vector<Json> leafNodes;
@@ -195,7 +226,8 @@ std::string WriteGlb(const geom::Model &model) {
         LeafGeometry g = GetLeafGeometry(model.mesh, leaf);
         if (!g.Empty()) {
             // With vertex colours the material is white: glTF multiplies the two.
-            int material = colors.Add(model.vertexColors ? glm::vec4(1.0f) : leaf.color);
+            int material =
+                looks.Add(model.vertexColors ? glm::vec4(1.0f) : leaf.color, leaf.material.get());
             node["mesh"] =
                 writer.AddMesh(leaf.key, g, material, model.vertexColors ? &leaf.color : nullptr);
         }
@@ -230,7 +262,7 @@ std::string WriteGlb(const geom::Model &model) {
     if (!nodes.empty()) doc["nodes"] = std::move(nodes);
     if (!writer.meshes.empty()) {
         Json materials = Json::array();
-        for (const glm::vec4 &c : colors.Colors()) materials.push_back(Material(c));
+        for (const LookTable::Look &look : looks.Looks()) materials.push_back(Material(look));
         doc["materials"] = std::move(materials);
         doc["meshes"] = std::move(writer.meshes);
         doc["accessors"] = std::move(writer.accessors);

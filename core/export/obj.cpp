@@ -45,6 +45,43 @@ std::string MaterialName(int index, const glm::vec4 &color) {
     return name;
 }
 
+// A material's MTL statements: the Phong terms, the PBR extension (Pr, Pm, Ke) and the
+// texture channels MTL has (map_Kd, bump, map_Ks, map_d, norm, map_Ke, map_Pr, map_Pm) with
+// their scale (-s) and offset (-o); dirt and occlusion maps have none.
+void AppendMaterial(std::string &mtl, const glm::vec4 &c, const geom::Material &m) {
+    AppendVec3(mtl, "Ka", glm::vec3(m.ambient));
+    AppendVec3(mtl, "Kd", glm::vec3(c));
+    AppendVec3(mtl, "Ks", glm::vec3(m.specular));
+    AppendVec3(mtl, "Ke", glm::vec3(m.emissive));
+    auto scalar = [&](const char *tag, double v) {
+        mtl += tag;
+        mtl += ' ';
+        AppendFloat(mtl, static_cast<float>(v));
+        mtl += '\n';
+    };
+    scalar("Ns", m.shininess);
+    scalar("d", c.a);
+    scalar("Pr", m.roughness);
+    scalar("Pm", m.metallic);
+    mtl += m.specular == glm::dvec3(0.0) ? "illum 1\n" : "illum 2\n";
+    static constexpr const char *kTags[] = {"map_Kd", "bump",   "", "map_Ks", "map_d",
+                                            "norm",   "map_Ke", "", "map_Pr", "map_Pm"};
+    for (size_t i = 0; i < m.maps.size(); ++i) {
+        const geom::TextureMap &t = m.maps[i];
+        if (t.file.empty() || !*kTags[i]) continue;
+        mtl += kTags[i];
+        mtl += " -s ";
+        AppendFloat(mtl, static_cast<float>(t.su));
+        mtl += ' ';
+        AppendFloat(mtl, static_cast<float>(t.sv));
+        mtl += " 1 -o ";
+        AppendFloat(mtl, static_cast<float>(t.tu));
+        mtl += ' ';
+        AppendFloat(mtl, static_cast<float>(t.tv));
+        mtl += " 0 " + t.file + "\n";
+    }
+}
+
 }  // namespace
 
 ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
@@ -52,7 +89,7 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
     std::string &obj = files.obj;
     obj += "# Coniectura\n";
     obj += "mtllib " + mtlName + "\n";
-    ColorTable colors;
+    LookTable looks;
     uint64_t nextVertex = 1;  // OBJ counts from 1, over the whole file
     for (const geom::Leaf &leaf : model.leaves) {
         std::string name = ObjName(leaf.key);
@@ -60,8 +97,8 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
         obj += "g " + name + "\n";
         LeafGeometry g = GetLeafGeometry(model.mesh, leaf);
         if (g.Empty()) continue;
-        int material = colors.Add(leaf.color);
-        obj += "usemtl " + MaterialName(material, colors.Colors()[material]) + "\n";
+        int material = looks.Add(leaf.color, leaf.material.get());
+        obj += "usemtl " + MaterialName(material, looks.Looks()[material].color) + "\n";
         for (const glm::vec3 &p : g.positions) AppendVec3(obj, "v", p);
         for (const glm::vec3 &n : g.normals) AppendVec3(obj, "vn", n);
         for (size_t t = 0; t < g.indices.size(); t += 3) {
@@ -80,9 +117,14 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
 
     std::string &mtl = files.mtl;
     mtl += "# Coniectura\n";
-    for (size_t m = 0; m < colors.Colors().size(); ++m) {
-        const glm::vec4 &c = colors.Colors()[m];
+    for (size_t m = 0; m < looks.Looks().size(); ++m) {
+        const LookTable::Look &look = looks.Looks()[m];
+        const glm::vec4 &c = look.color;
         mtl += "\nnewmtl " + MaterialName(static_cast<int>(m), c) + "\n";
+        if (look.material) {
+            AppendMaterial(mtl, c, *look.material);
+            continue;
+        }
         mtl += "Ka 0 0 0\n";
         AppendVec3(mtl, "Kd", glm::vec3(c));
         mtl += "Ks 0 0 0\n";
