@@ -93,7 +93,7 @@ struct Shape {
     Geometry geometry;
     glm::vec4 color{1.0f};
     std::shared_ptr<const geom::Material> material;  // set(material.…); null: the defaults
-    const Asset *asset = nullptr;  // the inserted asset (owned by the program)
+    const Asset *asset = nullptr;                    // the inserted asset (owned by the program)
     base::RandomStream rng;
     int32_t splitIndex = 0, splitTotal = 0, compIndex = 0, compTotal = 0;
     std::shared_ptr<const AttrSets> sets;         // set(attr, v), inherited by successors
