@@ -20,6 +20,7 @@ packages=(
     libboost-dev libboost-math-dev # distributions
     libtinyobjloader-dev  # OBJ assets
     libopenmpi-dev openmpi-bin # MPI: studies over several processes or machines
+    libtinygltf-dev       # glTF 2.0 assets
     libgtest-dev libgmock-dev # tests
     libbenchmark-dev      # benchmarks
     fonts-dejavu-core     # captions on contact sheets

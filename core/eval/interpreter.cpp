@@ -8,6 +8,7 @@
 #include "core/base/random.h"
 #include "core/eval/expr_semantics.h"
 #include "core/eval/house.h"
+#include "core/eval/material_keys.h"
 #include "core/eval/run.h"
 
 namespace coniectura::eval {
@@ -152,7 +153,8 @@ Value Evaluator::ShapeAttr(ShapeAttrId id, const Shape &s) {
     case ShapeAttrId::ColorG: return static_cast<double>(s.color.g);
     case ShapeAttrId::ColorB: return static_cast<double>(s.color.b);
     case ShapeAttrId::ColorA: return static_cast<double>(s.color.a);
-    default: break;  // the geometry functions, in Eval
+    case ShapeAttrId::Material: break;  // Eval: it needs the key
+    default: break;                     // the geometry functions, in Eval
     }
     return 0.0;
 }
@@ -171,6 +173,9 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
     case ExprOp::Attr:
     case ExprOp::Const: return AttrValue(e.index, s);
     case ExprOp::ShapeAttr: {
+        if (static_cast<ShapeAttrId>(e.sub) == ShapeAttrId::Material) {
+            return MaterialValue(s, e.index);
+        }
         if (e.sub < static_cast<uint16_t>(ShapeAttrId::GeometryAreaOf)) {
             return ShapeAttr(static_cast<ShapeAttrId>(e.sub), s);
         }
@@ -179,6 +184,7 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
         return GeometryFunction(e, args, s);
     }
     case ExprOp::Builtin: return Builtin(e, s, f);
+    case ExprOp::FileFunction: return FileFunction(e, s, f);
     case ExprOp::Call: {
         const CFunction &fn = prog_.functions[e.index];
         std::vector<Value> args;
@@ -241,6 +247,7 @@ size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
 Derivation::Derivation(const Program &p, const DeriveOptions &o, DeriveResult &r)
     : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {
     eval.printed = &r.printed;
+    eval.warnings = &r.violations;
 }
 
 Derivation::~Derivation() = default;
@@ -280,7 +287,8 @@ void Derivation::EmitLeaf(const Shape &s, int32_t node, const FileLoc &loc) {
         leaf.ruleLoc = loc.ToString();
     }
     leaf.color = s.color;
-    if (s.asset >= 0) leaf.asset = prog.assets[s.asset]->name;
+    leaf.material = s.material;
+    if (s.asset) leaf.asset = s.asset->name;
     leaf.scope = s.scope;
     leaf.initialShape = initialIndex;
     if (opt.buildMeshes) {
