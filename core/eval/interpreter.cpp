@@ -115,6 +115,7 @@ int32_t Evaluator::Choose(const std::vector<double> &thresholds, int32_t site, S
         }
     }
     if (choices_) choices_->push_back({site, branch});
+    s.pathChoices = base::Hash(s.pathChoices, static_cast<uint64_t>(site), branch);
     return branch;
 }
 
@@ -184,10 +185,12 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
         for (size_t i = 0; i < n; ++i) {
             if (AsBool(Eval(e.kids[2 * i], s, f), e.kids[2 * i].loc, "case condition")) {
                 if (choices_) choices_->push_back({e.site, static_cast<int32_t>(i)});
+                s.pathChoices = base::Hash(s.pathChoices, static_cast<uint64_t>(e.site), i);
                 return Eval(e.kids[2 * i + 1], s, f);
             }
         }
         if (choices_) choices_->push_back({e.site, static_cast<int32_t>(n)});
+        s.pathChoices = base::Hash(s.pathChoices, static_cast<uint64_t>(e.site), n);
         return Eval(e.kids.back(), s, f);
     }
     default: break;
@@ -210,6 +213,7 @@ size_t Evaluator::ChooseCase(const CItem &item, Shape &cur, const Frame &f) {
         }
     }
     if (choices_) choices_->push_back({item.site, static_cast<int32_t>(b)});
+    cur.pathChoices = base::Hash(cur.pathChoices, static_cast<uint64_t>(item.site), b);
     return b;
 }
 
@@ -244,9 +248,43 @@ void Derivation::Violation(const FileLoc &loc, std::string message) {
     to.push_back({base::Severity::Warning, loc, std::move(message)});
 }
 
+namespace {
+
+int64_t Quantised(double v) {
+    return std::llround(v / kFormTolerance);
+}
+
+// LeafForm::variant of a leaf shape labelled `symbolHash`.
+uint64_t FormVariant(const Shape &s, uint64_t symbolHash) {
+    const glm::dvec3 &size = s.scope.size;
+    uint64_t h = base::Hash(symbolHash, static_cast<uint64_t>(s.asset + 1), s.pathChoices,
+                            static_cast<uint64_t>(s.geometry.kind), s.geometry.flatAxis);
+    for (int a = 0; a < 3; ++a) h = base::HashCombine(h, static_cast<uint64_t>(Quantised(size[a])));
+    if (s.geometry.kind != Geometry::Kind::Faces || !s.geometry.faces) return h;
+    for (const auto &face : s.geometry.faces->faces) {
+        h = base::HashCombine(h, face.size());
+        for (const glm::dvec3 &u : face) {
+            for (int a = 0; a < 3; ++a)
+                h = base::HashCombine(h, static_cast<uint64_t>(Quantised(u[a] * size[a])));
+        }
+    }
+    return h;
+}
+
+}  // namespace
+
 void Derivation::EmitLeaf(const Shape &s, int32_t node, const FileLoc &loc) {
     res.leafNodes.push_back(node);
     res.leafShapes.push_back(initialIndex);
+    if (opt.recordForms) {
+        LeafForm f;
+        f.variant = FormVariant(s, prog.symbols[nodes[node].symbol].hash);
+        for (int a = 0; a < 3; ++a) {
+            f.size[a] = s.scope.size[a];
+            f.origin[a] = s.scope.origin[a];
+        }
+        res.leafForms.push_back(f);
+    }
     if (!opt.buildLeaves) return;
     geom::Model &m = res.model;
     geom::Leaf leaf;
@@ -336,13 +374,19 @@ void Derivation::RunItems(const CSuccessor &succ, Shape &cur, const Frame &f, Ct
             break;
         }
         case CItem::Kind::Nil: alive = false; return;
+        // A block's choice is on the path of the shapes made in its branch
+        // only, not of those its successor makes after it.
         case CItem::Kind::Stochastic: {
+            uint64_t path = cur.pathChoices;
             int32_t b = eval.Choose(item.thresholds, item.site, cur);
             RunItems(item.bodies[b], cur, f, ctx, spawned, alive);
+            cur.pathChoices = path;
             break;
         }
         case CItem::Kind::Case: {
+            uint64_t path = cur.pathChoices;
             RunItems(item.bodies[eval.ChooseCase(item, cur, f)], cur, f, ctx, spawned, alive);
+            cur.pathChoices = path;
             break;
         }
         }
@@ -420,6 +464,7 @@ DeriveResult Interpreter::Derive(const std::vector<InitialShape> &shapes,
     if (options.buildLeaves) result.model.leaves.reserve(leafHint_);
     result.leafNodes.reserve(leafHint_);
     result.leafShapes.reserve(leafHint_);
+    if (options.recordForms) result.leafForms.reserve(leafHint_);
     result.nodes.reserve(nodeHint_);
     detail::Derivation run(program_, options, result);
     try {

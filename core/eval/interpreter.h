@@ -41,6 +41,8 @@ struct DeriveOptions {
     // all the sampler's counting needs.
     bool buildLeaves = true;
     bool recordChoices = false;
+    // A LeafForm per leaf (DeriveResult::leafForms), for the sampler's variants.
+    bool recordForms = false;
     std::vector<AttrOverride> overrides;
 };
 
@@ -64,6 +66,18 @@ struct KeyNode {
     uint64_t hash = 0;  // hash of the key path (independent of the seed)
 };
 
+// What distinguishes the forms of one leaf: `variant` hashes its label, its
+// asset, its geometry in its own scope frame (scope size and face vertices,
+// quantised at kFormTolerance) and the choices (site, branch) taken on its
+// rule path; `size` is its scope size and `origin` its scope origin (world).
+struct LeafForm {
+    uint64_t variant = 0;
+    double size[3] = {0, 0, 0};
+    double origin[3] = {0, 0, 0};
+};
+// Lengths closer than this (model units, metres) are one form.
+inline constexpr double kFormTolerance = 1e-3;
+
 // Everything one derivation (one sample) produced. A failed derivation has
 // ok = false, its diagnostic in `failure`, and no model.
 struct DeriveResult {
@@ -72,6 +86,7 @@ struct DeriveResult {
     geom::Model model;
     std::vector<int32_t> leafNodes;   // every leaf, in order: index into nodes
     std::vector<int32_t> leafShapes;  // parallel to leafNodes: its initial shape
+    std::vector<LeafForm> leafForms;  // parallel to leafNodes when recordForms
     std::vector<KeyNode> nodes;       // the shape tree, for keys built on demand
     std::vector<ReportValue> reports;
     std::vector<std::string> printed;

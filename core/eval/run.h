@@ -91,6 +91,9 @@ struct Shape {
     std::shared_ptr<const EndDemands> demands;    // from the packs above
     bool packed = false;  // its scope was given by a pack (not to be sized from its parts)
     int32_t room = -1;    // the house room it belongs to (room())
+    // The choices (site, branch) taken on the way to this shape, folded in
+    // order: part of its leaves' variant (LeafForm::variant).
+    uint64_t pathChoices = 0;
 };
 
 // How many children of each name a rule application has made so far.
