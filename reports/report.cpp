@@ -22,15 +22,20 @@ std::string Section(const std::string &id, const std::string &title, const std::
 
 std::string Header(const ReportInput &in, const std::string &title) {
     const Summary &s = in.tables.summary;
-    size_t certain = 0;
-    for (const ElementRow &e : in.tables.elements) certain += e.certain;
+    size_t certain = 0, form = 0, presence = 0;
+    for (const ElementRow &e : in.tables.elements) {
+        certain += e.status == sampler::ElementStatus::Certain;
+        form += e.status == sampler::ElementStatus::VariesInForm;
+        presence += e.status == sampler::ElementStatus::VariesInPresence;
+    }
     std::string h = "<header class=\"study\"><p class=\"kicker\">Coniectura study report</p><h1>" +
                     Escape(title) + "</h1>";
     if (!in.question.empty()) h += "<p class=\"question\">" + Escape(in.question) + "</p>";
     h += "<ul class=\"glance\" aria-label=\"the study at a glance\">";
     h += "<li><b>" + std::to_string(s.accepted) + "</b> hypotheses</li>";
-    h += "<li><b>" + std::to_string(in.tables.elements.size()) + "</b> elements, <b>" +
-         std::to_string(in.tables.elements.size() - certain) + "</b> uncertain</li>";
+    h += "<li><b>" + std::to_string(in.tables.elements.size()) + "</b> elements: <b>" +
+         std::to_string(certain) + "</b> certain, <b>" + std::to_string(form) +
+         "</b> vary in form, <b>" + std::to_string(presence) + "</b> vary in presence</li>";
     h += "<li>acceptance <b>" + Proportion(s.acceptanceRate) + "</b></li>";
     h += "<li><b>" + std::to_string(s.failed) + "</b> failed samples</li>";
     h += "<li>seed <b>" + std::to_string(s.seed) + "</b></li>";

@@ -147,15 +147,22 @@ std::string ElementsSection(const ReportInput &in, const CitationIndex &cites) {
     size_t shown = std::min(rows.size(), in.maxElementRows);
     int64_t n = in.tables.summary.accepted;
 
+    size_t form = 0;
+    for (const ElementRow &e : elements) form += e.status == sampler::ElementStatus::VariesInForm;
     std::string body =
         "<p class=\"note\">Every leaf shape of the sampled hypotheses, by its element "
         "key. " +
         std::to_string(elements.size()) +
         " elements: " + std::to_string(elements.size() - uncertain) +
         " <span class=\"badge certain\">certain</span> (present in all " + std::to_string(n) +
-        " accepted hypotheses) and " + std::to_string(uncertain) +
-        " <span class=\"badge uncertain\">uncertain</span>. A frequency of 1 means "
-        "certain <em>under the rules</em>, not attested by the sources. Intervals "
+        " accepted hypotheses, always in one form: P(absent) &lt; " +
+        Number(300.0 / static_cast<double>(std::max<int64_t>(n, 1)), 2) +
+        "&nbsp;% at 95&nbsp;%, the rule of three), " + std::to_string(form) +
+        " <span class=\"badge uncertain\">varies in form</span> (present in all, in several "
+        "forms: size, shape or the choices that made it) and " +
+        std::to_string(uncertain - form) +
+        " <span class=\"badge uncertain\">varies in presence</span>. Certain means certain "
+        "<em>under the rules</em>, not attested by the sources. Intervals "
         "are Wilson score 95&nbsp;% intervals; study seed " +
         std::to_string(in.tables.summary.seed) + ".</p>";
     if (shown < rows.size()) {
@@ -174,16 +181,19 @@ std::string ElementsSection(const ReportInput &in, const CitationIndex &cites) {
         SortTh("Label", "text") + SortTh("Frequency", "num") +
         SortTh("95% CI", "num", "Wilson score interval") +
         SortTh("Samples", "num", "hypotheses with the element / accepted hypotheses") +
-        SortTh("Status", "text") + "<th scope=\"col\">Sources</th></tr></thead><tbody>";
+        SortTh("Forms", "num", "distinct forms seen (variants.csv)") + SortTh("Status", "text") +
+        "<th scope=\"col\">Sources</th></tr></thead><tbody>";
     for (size_t i = 0; i < shown; ++i) {
         const ElementRow &e = *rows[i];
         body += std::string("<tr class=\"") + (e.certain ? "certain" : "uncertain") +
                 "\"><td class=\"key\">" + Escape(e.key) + "</td><td>" + Escape(e.label) +
                 "</td><td class=\"num\" data-v=\"" + Number(e.frequency, 17) + "\">" +
                 Meter(e.frequency) + "</td>" + CiTd(e.wilsonLo, e.wilsonHi) +
-                Count(e.samples, e.n) + "<td>" +
+                Count(e.samples, e.n) + "<td class=\"num\">" + std::to_string(e.variants) +
+                "</td><td title=\"" + Escape(e.statement) + "\">" +
                 (e.certain ? "<span class=\"badge certain\">certain</span>"
-                           : "<span class=\"badge uncertain\">uncertain</span>") +
+                           : "<span class=\"badge uncertain\">" +
+                                 std::string(sampler::ToString(e.status)) + "</span>") +
                 "</td><td>" + (e.certain ? "" : cites.Marks(cites.ForElement(e.key, e.label))) +
                 "</td></tr>\n";
     }

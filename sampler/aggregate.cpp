@@ -46,7 +46,29 @@ Aggregate::Aggregate(const eval::Program &program, size_t shapeCount, std::vecto
     scratch_.assign(program.symbols.size(), 0);
 }
 
-void Aggregate::AddSample(const eval::DeriveResult &r, const std::vector<std::string> &shapeNames) {
+void ElementStat::AddVariant(const VariantStat &v) {
+    for (VariantStat &have : variants) {
+        if (have.variant == v.variant) {
+            have.samples += v.samples;
+            return;
+        }
+    }
+    if (variants.size() < kMaxVariants) {
+        variants.push_back(v);
+    } else {
+        otherVariants += v.samples;
+    }
+}
+
+uint64_t Aggregate::ElementHash(const eval::DeriveResult &r,
+                                const std::vector<std::string> &shapeNames, size_t i) const {
+    uint64_t h = r.nodes[r.leafNodes[i]].hash;
+    if (shapeNames.size() <= 1) return h;
+    return base::HashCombine(base::HashString(shapeNames[r.leafShapes[i]]), h);
+}
+
+SampleForm Aggregate::AddSample(const eval::DeriveResult &r,
+                                const std::vector<std::string> &shapeNames, int64_t index) {
     ++accepted;
     for (const eval::ChoiceRecord &c : r.choices) {
         if (c.site >= 0 && static_cast<size_t>(c.site) < siteCounts.size()) {
@@ -54,20 +76,33 @@ void Aggregate::AddSample(const eval::DeriveResult &r, const std::vector<std::st
         }
     }
     bool prefix = shapeNames.size() > 1;
+    const bool forms = r.leafForms.size() == r.leafNodes.size();
+    SampleForm out;
     for (size_t i = 0; i < r.leafNodes.size(); ++i) {
         int32_t node = r.leafNodes[i];
         const eval::KeyNode &kn = r.nodes[node];
-        int shape = r.leafShapes[i];
-        uint64_t h =
-            prefix ? base::HashCombine(base::HashString(shapeNames[shape]), kn.hash) : kn.hash;
+        uint64_t h = ElementHash(r, shapeNames, i);
         auto [it, inserted] = elements.try_emplace(h);
+        ElementStat &e = it->second;
         if (inserted) {
-            it->second.key = eval::ElementKey(*program_, r.nodes, node);
-            if (prefix) it->second.key = shapeNames[shape] + ":" + it->second.key;
-            it->second.label = program_->symbols[kn.symbol].name;
+            e.key = eval::ElementKey(*program_, r.nodes, node);
+            if (prefix) e.key = shapeNames[r.leafShapes[i]] + ":" + e.key;
+            e.label = program_->symbols[kn.symbol].name;
         }
-        ++it->second.samples;
+        ++e.samples;
         ++scratch_[kn.symbol];
+        if (!forms) {
+            out.form += base::Mix64(h);  // order-free: a set
+            continue;
+        }
+        const eval::LeafForm &f = r.leafForms[i];
+        e.AddVariant({f.variant, 1, {f.size[0], f.size[1], f.size[2]}});
+        for (int q = 0; q < kFormQuantities; ++q) {
+            double v = q < 3 ? f.size[q] : f.origin[q - 3];
+            e.quantities[q].Add(v);
+            e.sketches[q].Add(v, eval::kFormTolerance);
+        }
+        out.form += base::Mix64(base::HashCombine(h, f.variant));
     }
     for (size_t s = 0; s < scratch_.size(); ++s) {
         LabelStat &l = labels[s];
@@ -81,16 +116,32 @@ void Aggregate::AddSample(const eval::DeriveResult &r, const std::vector<std::st
         else if (const bool *b = std::get_if<bool>(&rv.value))
             reports[rv.key].Add(*b ? 1 : 0);
     }
+    out.hypothesis = base::Mix64(out.form);
     for (size_t shape = 0; shape < r.attrValues.size(); ++shape) {
         for (size_t slot = 0; slot < attrCount_; ++slot) {
             if (program_->attrs[slot].isConst) continue;
             const eval::Value &v = r.attrValues[shape][slot];
             AttrStat &a = attrs[shape * attrCount_ + slot];
-            ++a.counts[eval::ToString(v)];
+            std::string text = eval::ToString(v);
+            out.hypothesis = base::HashCombine(out.hypothesis, base::HashString(text));
+            ++a.counts[std::move(text)];
             if (keepValues_[slot]) {
                 if (const double *d = std::get_if<double>(&v)) a.values.push_back(*d);
             }
         }
+    }
+    auto [hit, fresh] = hypotheses.try_emplace(out.hypothesis, HypothesisStat{0, index});
+    ++hit->second.count;
+    return out;
+}
+
+void Aggregate::MarkBatch() {
+    if (accepted == 0) return;
+    batches = 1;
+    for (auto &[h, e] : elements) {
+        double f = static_cast<double>(e.samples) / static_cast<double>(accepted);
+        e.batchSum = f;
+        e.batchSquares = f * f;
     }
 }
 
@@ -108,8 +159,25 @@ void Aggregate::Merge(Aggregate &&o) {
     }
     for (auto &[h, e] : o.elements) {
         auto [it, inserted] = elements.try_emplace(h, std::move(e));
-        if (!inserted) it->second.samples += e.samples;
+        if (inserted) continue;
+        ElementStat &to = it->second;
+        to.samples += e.samples;
+        for (const VariantStat &v : e.variants) to.AddVariant(v);
+        to.otherVariants += e.otherVariants;
+        for (int q = 0; q < kFormQuantities; ++q) {
+            to.quantities[q].Merge(e.quantities[q]);
+            to.sketches[q].Merge(e.sketches[q]);
+        }
+        to.batchSum += e.batchSum;
+        to.batchSquares += e.batchSquares;
     }
+    for (const auto &[h, st] : o.hypotheses) {
+        auto [it, inserted] = hypotheses.try_emplace(h, st);
+        if (inserted) continue;
+        it->second.count += st.count;
+        it->second.first = std::min(it->second.first, st.first);
+    }
+    batches += o.batches;
     for (size_t s = 0; s < labels.size(); ++s) {
         labels[s].samples += o.labels[s].samples;
         labels[s].perSample.Merge(o.labels[s].perSample);
@@ -143,6 +211,45 @@ RunningStats StatsFrom(const json &j) {
     return r;
 }
 
+json ElementJson(uint64_t h, const ElementStat &st) {
+    json variants = json::array();
+    for (const VariantStat &v : st.variants)
+        variants.push_back(json::array({v.variant, v.samples, v.size[0], v.size[1], v.size[2]}));
+    json quantities = json::array(), sketches = json::array();
+    for (int q = 0; q < kFormQuantities; ++q) {
+        quantities.push_back(StatsJson(st.quantities[q]));
+        json bins = json::array();
+        for (const auto &[b, c] : st.sketches[q].bins) bins.push_back(json::array({b, c}));
+        sketches.push_back(json::array({st.sketches[q].shift(), std::move(bins)}));
+    }
+    return json::array({h, st.key, st.label, st.samples, std::move(variants), st.otherVariants,
+                        std::move(quantities), std::move(sketches), st.batchSum, st.batchSquares});
+}
+
+ElementStat ElementFrom(const json &e) {
+    ElementStat st;
+    st.key = e.at(1).get<std::string>();
+    st.label = e.at(2).get<std::string>();
+    st.samples = e.at(3).get<int64_t>();
+    for (const json &v : e.at(4)) {
+        st.variants.push_back(
+            {v.at(0).get<uint64_t>(),
+             v.at(1).get<int64_t>(),
+             {v.at(2).get<double>(), v.at(3).get<double>(), v.at(4).get<double>()}});
+    }
+    st.otherVariants = e.at(5).get<int64_t>();
+    for (int q = 0; q < kFormQuantities; ++q) {
+        st.quantities[q] = StatsFrom(e.at(6).at(q));
+        const json &sk = e.at(7).at(q);
+        st.sketches[q].SetShift(sk.at(0).get<int>());
+        for (const json &b : sk.at(1))
+            st.sketches[q].bins[b.at(0).get<int64_t>()] = b.at(1).get<int64_t>();
+    }
+    st.batchSum = e.at(8).get<double>();
+    st.batchSquares = e.at(9).get<double>();
+    return st;
+}
+
 }  // namespace
 
 std::string Aggregate::ToJson() const {
@@ -157,9 +264,15 @@ std::string Aggregate::ToJson() const {
     std::sort(elems.begin(), elems.end(),
               [](const auto &a, const auto &b) { return a.first < b.first; });
     json e = json::array();
-    for (const auto &[h, st] : elems)
-        e.push_back(json::array({h, st->key, st->label, st->samples}));
+    for (const auto &[h, st] : elems) e.push_back(ElementJson(h, *st));
     j["elements"] = std::move(e);
+    std::vector<std::pair<uint64_t, HypothesisStat>> hyps(hypotheses.begin(), hypotheses.end());
+    std::sort(hyps.begin(), hyps.end(),
+              [](const auto &a, const auto &b) { return a.first < b.first; });
+    json hj = json::array();
+    for (const auto &[h, st] : hyps) hj.push_back(json::array({h, st.count, st.first}));
+    j["hypotheses"] = std::move(hj);
+    j["batches"] = batches;
     json l = json::array();
     for (const LabelStat &ls : labels)
         l.push_back(json::array({ls.samples, StatsJson(ls.perSample)}));
@@ -194,13 +307,14 @@ bool Aggregate::FromJson(const std::string &text, std::string &error) {
         }
         siteCounts = std::move(sites);
         elements.clear();
-        for (const json &e : j.at("elements")) {
-            ElementStat st;
-            st.key = e.at(1).get<std::string>();
-            st.label = e.at(2).get<std::string>();
-            st.samples = e.at(3).get<int64_t>();
-            elements.emplace(e.at(0).get<uint64_t>(), std::move(st));
+        for (const json &e : j.at("elements"))
+            elements.emplace(e.at(0).get<uint64_t>(), ElementFrom(e));
+        hypotheses.clear();
+        for (const json &h : j.at("hypotheses")) {
+            hypotheses.emplace(h.at(0).get<uint64_t>(),
+                               HypothesisStat{h.at(1).get<int64_t>(), h.at(2).get<int64_t>()});
         }
+        batches = j.at("batches").get<int64_t>();
         const json &l = j.at("labels");
         if (l.size() != labels.size()) throw std::runtime_error("labels differ");
         for (size_t i = 0; i < labels.size(); ++i) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/eval/interpreter.h"
+#include "sampler/stats/variation.h"
 
 namespace coniectura::sampler {
 
@@ -26,10 +27,46 @@ struct RunningStats {
     double Variance() const { return n > 1 ? m2 / static_cast<double>(n - 1) : 0.0; }
 };
 
+// One form of an element (eval::LeafForm::variant) and its samples.
+struct VariantStat {
+    uint64_t variant = 0;
+    int64_t samples = 0;
+    double size[3] = {0, 0, 0};  // the scope size of its first sample
+};
+
+// The six quantities of an element's scope whose distributions are kept:
+// size x, y, z and origin (world) x, y, z.
+inline constexpr int kFormQuantities = 6;
+
 struct ElementStat {
+    // Distinct variants kept per element; samples of further ones count in
+    // `otherVariants` only (a continuous size gives a new variant per sample).
+    static constexpr size_t kMaxVariants = 64;
+
     std::string key;  // with the initial shape's name prefixed when there are several
     std::string label;
-    int64_t samples = 0;  // samples in which the element is present
+    int64_t samples = 0;                // samples in which the element is present
+    std::vector<VariantStat> variants;  // in order of first appearance
+    int64_t otherVariants = 0;
+    RunningStats quantities[kFormQuantities];
+    stats::QuantileSketch sketches[kFormQuantities];
+    // Batch means of the presence frequency: the sum of the per-chunk
+    // frequencies and of their squares (chunks without the element add 0).
+    double batchSum = 0, batchSquares = 0;
+
+    void AddVariant(const VariantStat &v);
+};
+
+// A distinct hypothesis: its count and its first sample.
+struct HypothesisStat {
+    int64_t count = 0;
+    int64_t first = 0;  // the lowest sample index with it
+};
+
+// What identifies one accepted sample's configuration: `form` hashes the set
+// of its (element, variant) pairs, `hypothesis` the form and every attr value.
+struct SampleForm {
+    uint64_t form = 0, hypothesis = 0;
 };
 
 struct LabelStat {
@@ -54,8 +91,15 @@ class Aggregate {
     // `keepValues`: per attr slot, whether numeric values are kept (continuous attrs).
     Aggregate(const eval::Program &program, size_t shapeCount, std::vector<bool> keepValues);
 
-    // Adds one accepted sample.
-    void AddSample(const eval::DeriveResult &r, const std::vector<std::string> &shapeNames);
+    // Adds accepted sample `index`; `r` holds leafForms (recordForms).
+    SampleForm AddSample(const eval::DeriveResult &r, const std::vector<std::string> &shapeNames,
+                         int64_t index);
+    // The element hash of leaf `i` of `r` (as `elements` is keyed).
+    uint64_t ElementHash(const eval::DeriveResult &r, const std::vector<std::string> &shapeNames,
+                         size_t i) const;
+    // Makes this aggregate one batch of the batch means (a chunk's): each
+    // element's presence frequency in it.
+    void MarkBatch();
     void AddFailure(int64_t index, uint64_t seed, const base::Diagnostic &d);
     void AddRejected() { ++rejected; }
     // Appends `o`, which must cover later samples than this one.
@@ -73,6 +117,8 @@ class Aggregate {
     std::vector<LabelStat> labels;  // by symbol id; samples and counts
     std::map<std::string, RunningStats> reports;
     std::vector<AttrStat> attrs;  // shape * attrCount + slot
+    std::unordered_map<uint64_t, HypothesisStat> hypotheses;
+    int64_t batches = 0;  // batch means taken (chunks with accepted samples)
     std::vector<Failure> failures;
 
   private:

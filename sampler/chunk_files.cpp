@@ -1,6 +1,7 @@
 #include "sampler/chunk_files.h"
 
 #include <cstdio>
+#include <fstream>
 
 #include "core/base/file_util.h"
 
@@ -28,7 +29,7 @@ bool ChunkFileSink::Resume(SampleChunk &chunk) {
     std::optional<std::string> json = base::ReadFile(Path(chunk.index, "json"));
     if (!json) return false;
     std::optional<std::string> csv = base::ReadFile(Path(chunk.index, "csv"));
-    if (!csv) return false;
+    if (!csv || !base::ReadFile(Path(chunk.index, "forms"))) return false;
     Aggregate aggregate = chunk.aggregate;
     std::string error;
     if (!aggregate.FromJson(*json, error)) return false;
@@ -48,12 +49,15 @@ std::string ChunkFileSink::Take(const SampleChunk &chunk, bool resumed) {
     }
     if (resumed) {
         ++resumed_;
+        ledger_.Take(chunk, nullptr);
         return "";
     }
-    std::string rows;
+    std::string rows, forms;
     for (const SampleRow &r : chunk.rows) AppendSampleRow(r, rows);
-    // Rows first: a chunk counts as done only once its aggregate exists.
+    ledger_.Take(chunk, &forms);
+    // The aggregate last: a chunk counts as done only once it exists.
     std::string err = base::WriteFileAtomic(Path(chunk.index, "csv"), rows);
+    if (err.empty()) err = base::WriteFileAtomic(Path(chunk.index, "forms"), forms);
     if (err.empty())
         err = base::WriteFileAtomic(Path(chunk.index, "json"), chunk.aggregate.ToJson());
     return err;
@@ -65,6 +69,24 @@ std::string ChunkedSamplesCsv(const std::string &dir, int64_t count,
     for (int64_t k = 0; k < count; ++k)
         out += base::ReadFile(ChunkPath(dir, k, "csv")).value_or("");
     return out;
+}
+
+}  // namespace coniectura::sampler
+
+namespace coniectura::sampler {
+
+std::string WriteChunkedForms(const std::string &dir, int64_t count, const std::string &path) {
+    std::string tmp = path + ".tmp";
+    std::ofstream out(tmp, std::ios::binary);
+    out << CsvHeader(FormsSchema());
+    for (int64_t k = 0; k < count; ++k)
+        out << base::ReadFile(ChunkPath(dir, k, "forms")).value_or("");
+    out.close();
+    if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        return "cannot write " + path;
+    }
+    return "";
 }
 
 }  // namespace coniectura::sampler

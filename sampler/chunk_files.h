@@ -2,10 +2,11 @@
 
 // The chunks of a resumable run as files, so an interrupted run (Ctrl-C,
 // kill -9) resumes where it was and ends byte-identical to an uninterrupted
-// one. Chunk k is two files in the folder: chunk-0000000k.csv, its rows as
-// samples.csv writes them (without the header line), and chunk-0000000k.json,
-// its aggregate (Aggregate::ToJson). Each is written atomically, the rows
-// first: a chunk counts as done only once its aggregate exists.
+// one. Chunk k is three files in the folder: chunk-0000000k.csv, its rows as
+// samples.csv writes them (without the header line), chunk-0000000k.forms,
+// the forms.csv rows of the forms no earlier chunk had (FormLedger), and
+// chunk-0000000k.json, its aggregate (Aggregate::ToJson). Each is written
+// atomically, the aggregate last: a chunk counts as done only once it exists.
 
 #include <cstdint>
 #include <string>
@@ -41,11 +42,17 @@ class ChunkFileSink : public ChunkSink {
     std::vector<std::string> columns_;
     std::vector<std::pair<int64_t, uint64_t>> accepted_;
     int64_t resumed_ = 0, taken_ = 0;
+    FormLedger ledger_;
 };
 
 // samples.csv of a chunked run: the header for `columns`, then the rows of
 // chunks 0 … count - 1 of `dir`.
 std::string ChunkedSamplesCsv(const std::string &dir, int64_t count,
                               const std::vector<std::string> &columns);
+
+// Writes forms.csv of a chunked run to `path` (atomically), streaming the
+// forms files of chunks 0 … count - 1 of `dir`. Returns an error or "".
+[[nodiscard]] std::string WriteChunkedForms(const std::string &dir, int64_t count,
+                                            const std::string &path);
 
 }  // namespace coniectura::sampler

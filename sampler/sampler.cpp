@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <unordered_set>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -59,7 +60,16 @@ bool Distribution(const eval::Program &program, const eval::CExpr &e, double wei
 struct ChunkResult {
     Aggregate aggregate;
     std::vector<SampleRow> rows;
+    std::vector<FormRecord> forms;  // each once, in order of first appearance
 };
+
+// Appends to `to` the forms of `from` it lacks; `seen` holds those of `to`.
+void AddForms(std::vector<FormRecord> &to, std::vector<FormRecord> &&from,
+              std::unordered_set<uint64_t> &seen) {
+    for (FormRecord &f : from) {
+        if (seen.insert(f.form).second) to.push_back(std::move(f));
+    }
+}
 
 class Runner {
   public:
@@ -76,21 +86,25 @@ class Runner {
 
     // Samples [first, first + count), stopping after `maxAccept` accepted.
     ChunkResult Chunk(int64_t first, int64_t count, int64_t maxAccept) const {
-        ChunkResult out{NewAggregate(), {}};
+        ChunkResult out{NewAggregate(), {}, {}};
         eval::Interpreter interp(program_);
         eval::DeriveOptions o = options_.derive;
         o.buildMeshes = false;
         o.buildKeys = false;
         o.buildLeaves = false;
         o.recordChoices = true;
+        o.recordForms = true;
+        std::unordered_set<uint64_t> seen;
         for (int64_t i = first; i < first + count && out.aggregate.accepted < maxAccept; ++i) {
             o.seed = SampleSeed(options_.seed, i);
             eval::DeriveResult r = interp.Derive(shapes_, o);
             SampleRow row;
             row.index = i;
             row.seed = o.seed;
-            row.status = Judge(r, i, o.seed, out.aggregate);
+            row.status = Judge(r, i, o.seed, out.aggregate, row.form);
             row.cells = Cells(r);
+            if (row.status == SampleStatus::Ok && seen.insert(row.form).second)
+                out.forms.push_back(Form(r, row.form, out.aggregate));
             out.rows.push_back(std::move(row));
         }
         return out;
@@ -99,8 +113,18 @@ class Runner {
   private:
     // Whether the sample is kept, rejected by the evidence or failed; adds it
     // to `aggregate` as such.
+    // The record of sample `r`'s form `form`.
+    FormRecord Form(const eval::DeriveResult &r, uint64_t form, const Aggregate &a) const {
+        FormRecord f;
+        f.form = form;
+        f.elements.reserve(r.leafNodes.size());
+        for (size_t i = 0; i < r.leafNodes.size(); ++i)
+            f.elements.emplace_back(a.ElementHash(r, names_, i), r.leafForms[i].variant);
+        return f;
+    }
+
     SampleStatus Judge(const eval::DeriveResult &r, int64_t index, uint64_t seed,
-                       Aggregate &aggregate) const {
+                       Aggregate &aggregate, uint64_t &form) const {
         if (!r.ok) {
             aggregate.AddFailure(index, seed, r.failure);
             return SampleStatus::Failed;
@@ -116,7 +140,7 @@ class Runner {
             aggregate.AddRejected();
             return SampleStatus::Rejected;
         }
-        aggregate.AddSample(r, names_);
+        form = aggregate.AddSample(r, names_, index).form;
         return SampleStatus::Ok;
     }
 
@@ -184,8 +208,36 @@ std::vector<std::string> SampleColumns(const eval::Program &program,
     return cols;
 }
 
+void FormLedger::Take(const SampleChunk &chunk, std::string *out) {
+    if (out) {
+        for (const FormRecord &f : chunk.forms) {
+            if (written_.count(f.form)) continue;
+            for (const auto &[element, variant] : f.elements) {
+                auto it = chunk.aggregate.elements.find(element);
+                FormRow row{f.form, it == chunk.aggregate.elements.end() ? "" : it->second.key,
+                            variant};
+                AppendCsvRow(FormsSchema(), row, *out);
+            }
+        }
+    }
+    for (const SampleRow &r : chunk.rows) {
+        if (r.status == SampleStatus::Ok) written_.insert(r.form);
+    }
+}
+
 std::string MemorySink::Take(const SampleChunk &chunk, bool) {
     rows.insert(rows.end(), chunk.rows.begin(), chunk.rows.end());
+    ledger_.Take(chunk, &forms);
+    return "";
+}
+
+std::string StreamSink::Take(const SampleChunk &chunk, bool) {
+    for (const SampleRow &r : chunk.rows) rows_(r);
+    if (forms_) {
+        std::string text;
+        ledger_.Take(chunk, &text);
+        forms_(text);
+    }
     return "";
 }
 
@@ -200,7 +252,7 @@ class Wave {
         : runner_(runner) {
         const int64_t chunks = (count + size - 1) / size;
         for (int64_t c = 0; c < chunks; ++c) {
-            chunks_.push_back({next / size + c, runner.NewAggregate(), {}});
+            chunks_.push_back({next / size + c, runner.NewAggregate(), {}, {}});
             resumed_.push_back(sink.Resume(chunks_.back()));
             if (resumed_.back()) continue;
             int64_t end = std::min(next + (c + 1) * size, next + count);
@@ -213,7 +265,7 @@ class Wave {
     void Sample(tbb::task_arena &arena) {
         results_.clear();
         for (size_t i = 0; i < pieces_.size(); ++i)
-            results_.push_back({runner_.NewAggregate(), {}});
+            results_.push_back({runner_.NewAggregate(), {}, {}});
         arena.execute([&] {
             tbb::parallel_for(size_t{0}, pieces_.size(), [&](size_t i) {
                 results_[i] = runner_.Chunk(pieces_[i].first, pieces_[i].count, pieces_[i].count);
@@ -230,6 +282,7 @@ class Wave {
     SampleChunk &Assemble(size_t c, int64_t maxAccept) {
         SampleChunk &chunk = chunks_[c];
         if (resumed_[c]) return chunk;
+        std::unordered_set<uint64_t> seen;
         for (size_t i = 0; i < pieces_.size(); ++i) {
             if (pieces_[i].chunk != static_cast<int64_t>(c)) continue;
             if (chunk.aggregate.accepted >= maxAccept) break;
@@ -246,7 +299,9 @@ class Wave {
             }
             chunk.rows.insert(chunk.rows.end(), std::make_move_iterator(r.rows.begin()),
                               std::make_move_iterator(r.rows.end()));
+            AddForms(chunk.forms, std::move(r.forms), seen);
         }
+        chunk.aggregate.MarkBatch();
         return chunk;
     }
 
@@ -325,14 +380,7 @@ SampleRun RunSamples(const eval::Program &program, const std::vector<eval::Initi
                      const SampleOptions &options,
                      const std::function<void(const SampleRow &)> &rows,
                      const std::function<void(int64_t, int64_t)> &progress) {
-    struct RowSink : ChunkSink {
-        const std::function<void(const SampleRow &)> &rows;
-        explicit RowSink(const std::function<void(const SampleRow &)> &r) : rows(r) {}
-        std::string Take(const SampleChunk &chunk, bool) override {
-            for (const SampleRow &r : chunk.rows) rows(r);
-            return "";
-        }
-    } sink(rows);
+    StreamSink sink(rows);
     return RunSamples(program, shapes, options, sink, progress);
 }
 

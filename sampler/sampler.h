@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/eval/interpreter.h"
@@ -56,12 +57,35 @@ struct SampleRun {
 std::vector<std::string> SampleColumns(const eval::Program &program,
                                        const std::vector<eval::InitialShape> &shapes);
 
+// One distinct form (SampleRow::form): its (element hash, variant) pairs in
+// leaf order.
+struct FormRecord {
+    uint64_t form = 0;
+    std::vector<std::pair<uint64_t, uint64_t>> elements;
+};
+
 // A finished chunk: samples [index * size, index * size + rows.size()) of the
-// run, their rows (every attempt, in index order) and their aggregate.
+// run, their rows (every attempt, in index order), their aggregate, and the
+// forms its accepted samples have, each once, in order of first appearance.
 struct SampleChunk {
     int64_t index = 0;
     Aggregate aggregate;
     std::vector<SampleRow> rows;
+    std::vector<FormRecord> forms;
+};
+
+// Which forms have been written: forms.csv lists each form once, where it
+// first appears, so chunk k lists the forms no earlier chunk had. Chunks are
+// taken in order, resumed or not, so the rows are the same for any thread
+// count and after a resume.
+class FormLedger {
+  public:
+    // Appends to `out` (when not null) the forms.csv rows of the chunk's new
+    // forms, then notes every form of its rows as written.
+    void Take(const SampleChunk &chunk, std::string *out);
+
+  private:
+    std::unordered_set<uint64_t> written_;
 };
 
 // Where a run's chunks go, in chunk order, never concurrently.
@@ -84,11 +108,30 @@ class ChunkSink {
     [[nodiscard]] virtual std::string Take(const SampleChunk &chunk, bool resumed) = 0;
 };
 
-// Keeps every row in memory (tests, small runs).
+// Keeps every row, and forms.csv's rows, in memory (tests, small runs).
 class MemorySink : public ChunkSink {
   public:
     [[nodiscard]] std::string Take(const SampleChunk &chunk, bool resumed) override;
     std::vector<SampleRow> rows;
+    std::string forms;  // forms.csv without its header
+
+  private:
+    FormLedger ledger_;
+};
+
+// Hands every row (in index order) to `rows` and forms.csv's rows, chunk by
+// chunk, to `forms` (when set).
+class StreamSink : public ChunkSink {
+  public:
+    StreamSink(std::function<void(const SampleRow &)> rows,
+               std::function<void(const std::string &)> forms = {})
+        : rows_(std::move(rows)), forms_(std::move(forms)) {}
+    [[nodiscard]] std::string Take(const SampleChunk &chunk, bool resumed) override;
+
+  private:
+    std::function<void(const SampleRow &)> rows_;
+    std::function<void(const std::string &)> forms_;
+    FormLedger ledger_;
 };
 
 // Runs the study: chunk after chunk until options.n samples are accepted

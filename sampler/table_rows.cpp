@@ -1,6 +1,8 @@
 #include "sampler/table_rows.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace coniectura::sampler {
 
@@ -10,6 +12,26 @@ constexpr std::string_view kStatusNames[] = {"ok", "rejected", "failed"};
 constexpr std::string_view kSiteKindNames[] = {"stochastic", "case"};
 constexpr std::string_view kSubjectKindNames[] = {"element", "label", "choice", "attr"};
 constexpr std::string_view kAttrKindNames[] = {"discrete", "continuous"};
+constexpr std::string_view kElementStatusNames[] = {"certain", "varies in form",
+                                                    "varies in presence"};
+
+uint64_t ReadHex(CsvCells &cells, size_t record, std::string_view column, bool optional) {
+    const std::string &text = cells.Text(record, column);
+    if (optional && text.empty()) return 0;
+    uint64_t v = 0;
+    bool ok = text.size() == 16;
+    for (char ch : text) {
+        int d = ch >= '0' && ch <= '9' ? ch - '0' : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10 : -1;
+        if (d < 0) ok = false;
+        v = v * 16 + static_cast<uint64_t>(std::max(d, 0));
+    }
+    if (!ok) {
+        cells.Fail(
+            record, column,
+            "expected 16 hex digits in column '" + std::string(column) + "', found '" + text + "'");
+    }
+    return v;
+}
 
 // Column makers for a member `M` of a row struct. Each writes the cell as the
 // sampler always has (texts escaped, numbers as their shortest exact text)
@@ -90,6 +112,31 @@ template <>
 struct Keywords<SubjectKind> {
     static constexpr const auto &names = kSubjectKindNames;
 };
+template <>
+struct Keywords<ElementStatus> {
+    static constexpr const auto &names = kElementStatusNames;
+};
+
+// A 64-bit id as 16 hex digits; `optional`: 0 is an empty cell.
+template <auto M>
+Column<RowOf<M>> HexColumn(std::string_view name, std::string_view description,
+                           bool optional = false) {
+    using Row = RowOf<M>;
+    if (optional) {
+        return {name, CellType::Text, description,
+                [](const Row &r, std::string &o) {
+                    if (r.*M != 0) o += HexId(r.*M);
+                },
+                [](Row &r, CsvCells &c, size_t i, std::string_view col) {
+                    r.*M = ReadHex(c, i, col, true);
+                }};
+    }
+    return {name, CellType::Text, description,
+            [](const Row &r, std::string &o) { o += HexId(r.*M); },
+            [](Row &r, CsvCells &c, size_t i, std::string_view col) {
+                r.*M = ReadHex(c, i, col, false);
+            }};
+}
 
 template <auto M>
 Column<RowOf<M>> Keyword(std::string_view name, std::string_view description) {
@@ -140,6 +187,14 @@ std::string_view ToString(CellType type) {
 std::string_view ToString(SampleStatus status) {
     return kStatusNames[static_cast<size_t>(status)];
 }
+std::string_view ToString(ElementStatus status) {
+    return kElementStatusNames[static_cast<size_t>(status)];
+}
+std::string HexId(uint64_t id) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(id));
+    return text;
+}
 std::string_view ToString(SiteKind kind) {
     return kSiteKindNames[static_cast<size_t>(kind)];
 }
@@ -183,7 +238,88 @@ const Schema<ElementRow> &ElementsSchema() {
         Number<&R::frequency>("frequency", "samples / n"),
         Number<&R::wilsonLo>("wilson_lo", "Wilson 95 % interval, lower end"),
         Number<&R::wilsonHi>("wilson_hi", "Wilson 95 % interval, upper end"),
-        Boolean<&R::certain>("certain", "`true` when present in every sample"),
+        Boolean<&R::certain>("certain", "`true` when present in every sample, always in one form"),
+        Keyword<&R::status>("status",
+                            "`certain` (present in every sample, one form), `varies in form` "
+                            "(present in every sample, in several forms), `varies in presence`"),
+        Integer<&R::variants>("variants", "distinct forms seen (variants.csv)"),
+        Number<&R::entropy>("entropy",
+                            "Shannon entropy in bits of its forms and its absence (plug-in)"),
+        OptionalNumber<&R::batchSe>(
+            "batch_se",
+            "batch-means standard error of `frequency` across the chunks (empty below 2 chunks)"),
+        Text<&R::statement>("statement",
+                            "the status in words with its bound, e.g. `present in all 1,000; "
+                            "P(absent) < 0.3 % at 95 % (rule of three)`"),
+    };
+    return s;
+}
+
+const Schema<VariantRow> &VariantsSchema() {
+    using R = VariantRow;
+    static const Schema<R> s = {
+        Text<&R::key>("key", "the element key"),
+        Text<&R::label>("label", "the element's label"),
+        Text<&R::variant>("variant",
+                          "the form: 16 hex digits (as in forms.csv), or `other` for the samples "
+                          "of forms beyond the 64 kept per element"),
+        Integer<&R::samples>("samples", "accepted samples holding the element in this form"),
+        Integer<&R::n>("n", "accepted samples"),
+        Number<&R::frequency>("frequency", "samples / n"),
+        Number<&R::wilsonLo>("wilson_lo", "Wilson 95 % interval, lower end"),
+        Number<&R::wilsonHi>("wilson_hi", "Wilson 95 % interval, upper end"),
+        OptionalNumber<&R::sx>("sx", "the form's scope size x (empty for `other`)"),
+        OptionalNumber<&R::sy>("sy", "… size y"),
+        OptionalNumber<&R::sz>("sz", "… size z"),
+    };
+    return s;
+}
+
+const Schema<ElementSizeRow> &ElementSizesSchema() {
+    using R = ElementSizeRow;
+    static const Schema<R> s = {
+        Text<&R::key>("key", "the element key"),
+        Text<&R::quantity>("quantity",
+                           "`sx`, `sy`, `sz`: its scope size; `tx`, `ty`, `tz`: its scope origin "
+                           "(world)"),
+        Integer<&R::n>("n", "samples holding the element"),
+        Number<&R::mean>("mean", "mean"),
+        Number<&R::sd>("sd", "standard deviation (n - 1)"),
+        Number<&R::min>("min", "minimum"),
+        Number<&R::q05>("q05", "5 % quantile"),
+        Number<&R::q25>("q25", "25 % quantile"),
+        Number<&R::q50>("q50", "median"),
+        Number<&R::q75>("q75", "75 % quantile"),
+        Number<&R::q95>("q95", "95 % quantile"),
+        Number<&R::max>("max", "maximum"),
+        Number<&R::resolution>("resolution",
+                               "the quantiles are exact to this (0.001, doubled while more "
+                               "than 128 distinct values need bins)"),
+    };
+    return s;
+}
+
+const Schema<FormRow> &FormsSchema() {
+    using R = FormRow;
+    static const Schema<R> s = {
+        HexColumn<&R::form>("form", "the form, as samples.csv's `form` names it"),
+        Text<&R::element>("element", "an element key of the form"),
+        HexColumn<&R::variant>("variant", "the element's variant (variants.csv)"),
+    };
+    return s;
+}
+
+const Schema<HypothesisRow> &HypothesesSchema() {
+    using R = HypothesisRow;
+    static const Schema<R> s = {
+        Integer<&R::rank>("rank", "1 for the modal hypothesis, then by count (ties: first sample)"),
+        Integer<&R::sample>("sample", "the first sample with the hypothesis"),
+        HexColumn<&R::hypothesis>("hypothesis", "the hypothesis: its form and its attr values"),
+        Integer<&R::count>("count", "accepted samples that are this hypothesis"),
+        Integer<&R::n>("n", "accepted samples"),
+        Number<&R::frequency>("frequency", "count / n"),
+        Number<&R::wilsonLo>("wilson_lo", "Wilson 95 % interval, lower end"),
+        Number<&R::wilsonHi>("wilson_hi", "Wilson 95 % interval, upper end"),
     };
     return s;
 }
@@ -313,6 +449,10 @@ const Schema<SampleRow> &SamplesFixedSchema() {
         Integer<&R::seed>("seed", "the sample's seed, hash(study seed, i)"),
         Keyword<&R::status>(
             "status", "`ok` (kept), `rejected` (failed the evidence), `failed` (evaluation error)"),
+        HexColumn<&R::form>("form",
+                            "the sample's form: which elements it has and in which variant "
+                            "(forms.csv); empty unless `ok`",
+                            true),
     };
     return s;
 }
@@ -360,7 +500,7 @@ std::optional<SampleTable> ReadSampleTable(const CsvTable &table, base::Diagnost
     std::vector<size_t> rest;
     for (size_t i = 0; i < table.header.size(); ++i) {
         const std::string &h = table.header[i];
-        if (h == "index" || h == "seed" || h == "status") continue;
+        if (h == "index" || h == "seed" || h == "status" || h == "form") continue;
         out.columns.push_back(h);
         rest.push_back(i);
     }

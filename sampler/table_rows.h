@@ -34,6 +34,7 @@ struct SampleRow {
     int64_t index = 0;
     uint64_t seed = 0;
     SampleStatus status = SampleStatus::Ok;
+    uint64_t form = 0;  // the form of an accepted sample (forms.csv); 0 otherwise
     // After index, seed and status, parallel to the table's other columns
     // (SampleColumns): attr values, then report sums; unescaped.
     std::vector<std::string> cells;
@@ -53,12 +54,56 @@ struct ChoiceRow {
     double frequency = 0, wilsonLo = 0, wilsonHi = 1;
 };
 
+// What an element does across the samples (written "certain", "varies in
+// form", "varies in presence").
+enum class ElementStatus : uint8_t { Certain, VariesInForm, VariesInPresence };
+std::string_view ToString(ElementStatus status);
+
 // elements.csv.
 struct ElementRow {
     std::string key, label;
     int64_t samples = 0, n = 0;
     double frequency = 0, wilsonLo = 0, wilsonHi = 1;
-    bool certain = false;
+    bool certain = false;  // status == Certain
+    ElementStatus status = ElementStatus::Certain;
+    int64_t variants = 0;  // distinct forms seen (at least; see variants.csv)
+    double entropy = 0;    // bits, over its forms and its absence
+    double batchSe = NAN;  // batch-means standard error of the frequency
+    std::string statement;
+};
+
+// variants.csv: one form of an element.
+struct VariantRow {
+    std::string key, label;
+    std::string variant;  // 16 hex digits, or "other" for the forms beyond the kept ones
+    int64_t samples = 0, n = 0;
+    double frequency = 0, wilsonLo = 0, wilsonHi = 1;
+    double sx = NAN, sy = NAN, sz = NAN;
+};
+
+// element_sizes.csv: the distribution of one quantity of an element's scope.
+struct ElementSizeRow {
+    std::string key;
+    std::string quantity;  // sx, sy, sz (size), tx, ty, tz (origin)
+    int64_t n = 0;
+    double mean = 0, sd = 0, min = 0, q05 = 0, q25 = 0, q50 = 0, q75 = 0, q95 = 0, max = 0;
+    double resolution = 0;  // quantiles are exact to this
+};
+
+// forms.csv: one element of a form.
+struct FormRow {
+    uint64_t form = 0;
+    std::string element;
+    uint64_t variant = 0;
+};
+
+// hypotheses.csv: the most frequent hypotheses (attrs and forms).
+struct HypothesisRow {
+    int64_t rank = 0;
+    int64_t sample = 0;  // its first sample
+    uint64_t hypothesis = 0;
+    int64_t count = 0, n = 0;
+    double frequency = 0, wilsonLo = 0, wilsonHi = 1;
 };
 
 // labels.csv.
@@ -120,6 +165,12 @@ struct ComparisonRow {
 // The schema of each fixed table.
 const Schema<ChoiceRow> &ChoicesSchema();
 const Schema<ElementRow> &ElementsSchema();
+const Schema<VariantRow> &VariantsSchema();
+const Schema<ElementSizeRow> &ElementSizesSchema();
+const Schema<FormRow> &FormsSchema();
+const Schema<HypothesisRow> &HypothesesSchema();
+// 16 lower-case hex digits.
+std::string HexId(uint64_t id);
 const Schema<LabelRow> &LabelsSchema();
 const Schema<AttrRow> &AttrsSchema();
 const Schema<ReportRow> &ReportsSchema();

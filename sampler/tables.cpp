@@ -10,6 +10,7 @@
 #include "sampler/stats/gof.h"
 #include "sampler/stats/intervals.h"
 #include "sampler/stats/multiple.h"
+#include "sampler/stats/variation.h"
 #include "sampler/table_rows.h"
 
 namespace coniectura::sampler {
@@ -129,17 +130,130 @@ std::vector<ChoiceRow> ChoiceRows(const eval::Program &program, const Aggregate 
     return rows;
 }
 
-// elements.csv: every element key seen, sorted by key.
-std::vector<ElementRow> ElementRows(const Aggregate &a) {
+// 1234567 as "1,234,567".
+std::string Thousands(int64_t v) {
+    std::string digits = std::to_string(v), out;
+    for (size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0 && digits[i - 1] != '-') out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
+std::string Percent(double p) {
+    char text[32];
+    std::snprintf(text, sizeof text, p * 100 >= 0.1 ? "%.1f" : "%.2g", p * 100);
+    return text;
+}
+
+std::string PercentInterval(double lo, double hi) {
+    return "95 % CI " + Percent(lo) + "–" + Percent(hi) + " %";
+}
+
+// The counts of an element's forms, its untracked forms and its absence.
+std::vector<int64_t> FormCounts(const ElementStat &e, int64_t n) {
+    std::vector<int64_t> counts;
+    for (const VariantStat &v : e.variants) counts.push_back(v.samples);
+    counts.push_back(e.otherVariants);
+    counts.push_back(n - e.samples);
+    return counts;
+}
+
+std::vector<const ElementStat *> SortedElements(const Aggregate &a) {
     std::vector<const ElementStat *> elems;
     for (const auto &[h, e] : a.elements) elems.push_back(&e);
     std::sort(elems.begin(), elems.end(),
               [](const ElementStat *x, const ElementStat *y) { return x->key < y->key; });
+    return elems;
+}
+
+// The status of an element, and the statement of it with its bound.
+void ElementStatusOf(const ElementStat &e, int64_t n, ElementRow &r) {
+    int64_t forms = static_cast<int64_t>(e.variants.size()) + (e.otherVariants > 0);
+    r.variants = forms;
+    if (e.samples < n) {
+        r.status = ElementStatus::VariesInPresence;
+        r.statement = "present in " + Thousands(e.samples) + " of " + Thousands(n) + ": " +
+                      Percent(r.frequency) + " % (" + PercentInterval(r.wilsonLo, r.wilsonHi) + ")";
+        if (forms > 1) r.statement += ", in " + std::to_string(forms) + " forms";
+        return;
+    }
+    if (forms > 1) {
+        int64_t top = 0;
+        for (const VariantStat &v : e.variants) top = std::max(top, v.samples);
+        Frequencies f = FrequencyOf(top, n);
+        r.status = ElementStatus::VariesInForm;
+        r.statement = "present in all " + Thousands(n) + " in " + std::to_string(forms) +
+                      " forms; the commonest in " + Percent(f.frequency) + " % (" +
+                      PercentInterval(f.lo, f.hi) + ")";
+        return;
+    }
+    r.status = ElementStatus::Certain;
+    r.statement = "present in all " + Thousands(n) + ", in one form; P(absent) < " +
+                  Percent(stats::RuleOfThree(n)) + " % at 95 % (rule of three)";
+}
+
+// elements.csv: every element key seen, sorted by key.
+std::vector<ElementRow> ElementRows(const Aggregate &a) {
     std::vector<ElementRow> rows;
-    for (const ElementStat *e : elems) {
+    for (const ElementStat *e : SortedElements(a)) {
         Frequencies f = FrequencyOf(e->samples, a.accepted);
-        rows.push_back({e->key, e->label, e->samples, a.accepted, f.frequency, f.lo, f.hi,
-                        e->samples == a.accepted});
+        ElementRow r;
+        r.key = e->key, r.label = e->label, r.samples = e->samples, r.n = a.accepted;
+        r.frequency = f.frequency, r.wilsonLo = f.lo, r.wilsonHi = f.hi;
+        ElementStatusOf(*e, a.accepted, r);
+        r.certain = r.status == ElementStatus::Certain;
+        r.entropy = stats::EntropyBits(FormCounts(*e, a.accepted));
+        r.batchSe = stats::BatchMeansSe(e->batchSum, e->batchSquares, a.batches);
+        rows.push_back(std::move(r));
+    }
+    return rows;
+}
+
+// variants.csv: the forms of every element, by key, then by count.
+std::vector<VariantRow> VariantRows(const Aggregate &a) {
+    std::vector<VariantRow> rows;
+    for (const ElementStat *e : SortedElements(a)) {
+        std::vector<const VariantStat *> vs;
+        for (const VariantStat &v : e->variants) vs.push_back(&v);
+        std::stable_sort(vs.begin(), vs.end(), [](const VariantStat *x, const VariantStat *y) {
+            return x->samples > y->samples;
+        });
+        auto add = [&](std::string id, int64_t samples, const double *size) {
+            Frequencies f = FrequencyOf(samples, a.accepted);
+            VariantRow r;
+            r.key = e->key, r.label = e->label, r.variant = std::move(id);
+            r.samples = samples, r.n = a.accepted;
+            r.frequency = f.frequency, r.wilsonLo = f.lo, r.wilsonHi = f.hi;
+            // As quantised for the variant: 1.075, not 1.0750000000000002.
+            auto q = [](double v) {
+                return static_cast<double>(std::llround(v / eval::kFormTolerance)) /
+                       (1 / eval::kFormTolerance);
+            };
+            if (size) r.sx = q(size[0]), r.sy = q(size[1]), r.sz = q(size[2]);
+            rows.push_back(std::move(r));
+        };
+        for (const VariantStat *v : vs) add(HexId(v->variant), v->samples, v->size);
+        if (e->otherVariants > 0) add("other", e->otherVariants, nullptr);
+    }
+    return rows;
+}
+
+// element_sizes.csv: six rows per element.
+std::vector<ElementSizeRow> ElementSizeRows(const Aggregate &a) {
+    static const char *const kNames[kFormQuantities] = {"sx", "sy", "sz", "tx", "ty", "tz"};
+    const double tol = eval::kFormTolerance;
+    std::vector<ElementSizeRow> rows;
+    for (const ElementStat *e : SortedElements(a)) {
+        for (int q = 0; q < kFormQuantities; ++q) {
+            const RunningStats &rs = e->quantities[q];
+            const stats::QuantileSketch &sk = e->sketches[q];
+            if (rs.n == 0) continue;
+            rows.push_back({e->key, kNames[q], rs.n, rs.mean, std::sqrt(rs.Variance()), rs.min,
+                            sk.Quantile(0.05, tol), sk.Quantile(0.25, tol), sk.Quantile(0.5, tol),
+                            sk.Quantile(0.75, tol), sk.Quantile(0.95, tol), rs.max,
+                            tol * static_cast<double>(sk.BinWidth())});
+        }
     }
     return rows;
 }
@@ -210,6 +324,41 @@ std::vector<AttrRow> AttrRows(const eval::Program &program, const Aggregate &a,
     return rows;
 }
 
+}  // namespace
+
+std::vector<HypothesisRow> TopHypotheses(const Aggregate &a, size_t count) {
+    std::vector<std::pair<uint64_t, HypothesisStat>> all(a.hypotheses.begin(), a.hypotheses.end());
+    auto before = [](const auto &x, const auto &y) {
+        if (x.second.count != y.second.count) return x.second.count > y.second.count;
+        return x.second.first < y.second.first;
+    };
+    count = std::min(count, all.size());
+    std::partial_sort(all.begin(), all.begin() + static_cast<ptrdiff_t>(count), all.end(), before);
+    std::vector<HypothesisRow> rows;
+    for (size_t i = 0; i < count; ++i) {
+        Frequencies f = FrequencyOf(all[i].second.count, a.accepted);
+        rows.push_back({static_cast<int64_t>(i + 1), all[i].second.first, all[i].first,
+                        all[i].second.count, a.accepted, f.frequency, f.lo, f.hi});
+    }
+    return rows;
+}
+
+HypothesisSummary SummariseHypotheses(const Aggregate &a) {
+    HypothesisSummary s;
+    std::vector<int64_t> counts;
+    counts.reserve(a.hypotheses.size());
+    for (const auto &[h, st] : a.hypotheses) counts.push_back(st.count);
+    std::sort(counts.begin(), counts.end());  // the entropy's sum in a fixed order
+    s.distinct = static_cast<int64_t>(counts.size());
+    s.entropy = stats::EntropyBits(counts);
+    s.unseen = stats::GoodTuringUnseen(counts);
+    std::vector<HypothesisRow> top = TopHypotheses(a, 1);
+    if (!top.empty()) s.modal = top[0];
+    return s;
+}
+
+namespace {
+
 std::vector<ReportRow> ReportRows(const Aggregate &a) {
     std::vector<ReportRow> rows;
     for (const auto &[key, r] : a.reports) {
@@ -252,6 +401,23 @@ std::string SummaryJson(const eval::Program &program, const SampleRun &run, cons
     summary["complete"] = !run.hopeless;
     if (run.hopeless) summary["stop_reason"] = run.stopReason;
     summary["initial_shapes"] = info.shapeNames;
+    HypothesisSummary h = SummariseHypotheses(a);
+    nlohmann::ordered_json hyp;
+    hyp["distinct"] = h.distinct;
+    hyp["entropy_bits"] = h.entropy;
+    hyp["good_turing_unseen"] = h.unseen;
+    if (h.distinct > 0) {
+        hyp["modal"] = {{"sample", h.modal.sample},      {"hypothesis", HexId(h.modal.hypothesis)},
+                        {"count", h.modal.count},        {"frequency", h.modal.frequency},
+                        {"wilson_lo", h.modal.wilsonLo}, {"wilson_hi", h.modal.wilsonHi}};
+    }
+    summary["hypotheses"] = std::move(hyp);
+    nlohmann::ordered_json sites = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < program.sites.size(); ++i) {
+        sites.push_back({{"site", SiteName(program.sites[i])},
+                         {"entropy_bits", stats::EntropyBits(a.siteCounts[i])}});
+    }
+    summary["site_entropy"] = std::move(sites);
     return summary.dump(2) + "\n";
 }
 
@@ -266,6 +432,9 @@ std::string WriteTables(const std::string &dir, const eval::Program &program, co
     };
     write("choices.csv", WriteCsvTable(ChoicesSchema(), ChoiceRows(program, a)));
     write("elements.csv", WriteCsvTable(ElementsSchema(), ElementRows(a)));
+    write("variants.csv", WriteCsvTable(VariantsSchema(), VariantRows(a)));
+    write("element_sizes.csv", WriteCsvTable(ElementSizesSchema(), ElementSizeRows(a)));
+    write("hypotheses.csv", WriteCsvTable(HypothesesSchema(), TopHypotheses(a, 20)));
     write("labels.csv", WriteCsvTable(LabelsSchema(), LabelRows(program, a)));
     write("attrs.csv", WriteCsvTable(AttrsSchema(), AttrRows(program, a, info)));
     write("reports.csv", WriteCsvTable(ReportsSchema(), ReportRows(a)));

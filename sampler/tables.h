@@ -31,7 +31,20 @@ struct StudyInfo {
 std::vector<GofRow> GoodnessOfFitTable(const eval::Program &program, const SampleRun &run,
                                        const StudyInfo &info);
 
-// Writes choices.csv, elements.csv, labels.csv, attrs.csv, reports.csv,
+// The `count` most frequent hypotheses (hypotheses.csv): by count, ties by
+// their first sample; the first is the modal hypothesis.
+std::vector<HypothesisRow> TopHypotheses(const Aggregate &a, size_t count);
+
+struct HypothesisSummary {
+    int64_t distinct = 0;  // distinct hypotheses seen
+    double entropy = 0;    // bits, plug-in, over the hypotheses' counts
+    double unseen = 1;     // Good–Turing: the probability mass of unseen hypotheses
+    HypothesisRow modal;
+};
+HypothesisSummary SummariseHypotheses(const Aggregate &a);
+
+// Writes choices.csv, elements.csv, variants.csv, element_sizes.csv,
+// hypotheses.csv, labels.csv, attrs.csv, reports.csv,
 // gof.csv, failures.csv and summary.json into `dir`. Returns an error message
 // or "".
 [[nodiscard]] std::string WriteTables(const std::string &dir, const eval::Program &program,

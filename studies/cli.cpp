@@ -311,14 +311,16 @@ std::string CommandLine(int argc, char **argv) {
     const sampler::SampleOptions &so = p->options;
     auto start = std::chrono::steady_clock::now();
     auto lastReport = start;
-    sampler::SampleRun run = sampler::RunSamples(
-        program, shapes, so,
+    std::string forms = sampler::CsvHeader(sampler::FormsSchema());
+    sampler::StreamSink stream(
         [&](const sampler::SampleRow &r) {
             std::string line;
             sampler::AppendSampleRow(r, line);
             rows << line;
         },
-        [&](int64_t accepted, int64_t attempts) {
+        [&](const std::string &text) { forms += text; });
+    sampler::SampleRun run =
+        sampler::RunSamples(program, shapes, so, stream, [&](int64_t accepted, int64_t attempts) {
             auto now = std::chrono::steady_clock::now();
             if (a.quiet || now - lastReport < std::chrono::seconds(1)) return;
             lastReport = now;
@@ -338,6 +340,7 @@ std::string CommandLine(int argc, char **argv) {
         return kExitIo;
     }
     std::string err = sampler::WriteTables(a.output, program, run, TablesInfo(*p, command));
+    if (err.empty()) err = base::WriteFileAtomic(a.output + "/forms.csv", forms);
     if (!err.empty()) {
         std::cerr << "coniectura sample: " << err << '\n';
         return kExitIo;

@@ -28,6 +28,8 @@
 #include "render/plan_image.h"
 #include "render/scene.h"
 #include "sampler/stats/intervals.h"
+#include "sampler/tables.h"
+#include "sampler/typicality.h"
 
 namespace coniectura::studies {
 
@@ -40,6 +42,7 @@ eval::DeriveResult Derive(const Prepared &p, uint64_t seed) {
     eval::Interpreter interp(p.program);
     eval::DeriveOptions o = p.options.derive;
     o.seed = seed;
+    o.recordForms = true;
     return interp.Derive(p.shapes, o);
 }
 
@@ -49,6 +52,22 @@ uint64_t ElementHash(const Prepared &p, const eval::DeriveResult &r, size_t leaf
         h = base::HashCombine(base::HashString(p.shapes[r.leafShapes[leaf]].name), h);
     }
     return h;
+}
+
+// How often element `leaf` of `r` occurs in the form it has in `r` (its
+// presence frequency when its forms are not known), and in how many samples.
+std::pair<double, int64_t> FormFrequency(const Prepared &p, const sampler::Aggregate &aggregate,
+                                         const eval::DeriveResult &r, size_t leaf) {
+    auto it = aggregate.elements.find(ElementHash(p, r, leaf));
+    if (it == aggregate.elements.end()) return {NAN, 0};
+    int64_t k = it->second.samples;
+    if (leaf < r.leafForms.size()) {
+        k = it->second.otherVariants;
+        for (const sampler::VariantStat &v : it->second.variants) {
+            if (v.variant == r.leafForms[leaf].variant) k = v.samples;
+        }
+    }
+    return {static_cast<double>(k) / static_cast<double>(aggregate.accepted), k};
 }
 
 }  // namespace
@@ -142,22 +161,21 @@ std::string StudyTitle(const Study &st) {
 // What pass 1 learns of one kept hypothesis.
 struct Surveyed {
     bool failed = false;
-    double score = 0;     // typicality: the log-odds of its elements' frequencies
-    uint64_t config = 0;  // its configuration, the set of its elements
+    double score = 0;     // typicality: its log-probability (sampler/typicality.h)
     render::Bounds3 box;  // leaf scopes bound the geometry
 };
 
 // Derives the hypothesis with `seed` without meshes or keys (plans and attrs
 // do not depend on them); fills `entry` for the contact sheets' hypotheses.
-Surveyed SurveyOne(const Prepared &p, const sampler::Aggregate &aggregate, int64_t index,
+Surveyed SurveyOne(const Prepared &p, const sampler::Typicality &typicality, int64_t index,
                    uint64_t seed, SheetEntry *entry) {
     const Study &st = p.study;
-    const double n = static_cast<double>(aggregate.accepted);
     eval::Interpreter interp(p.program);
     eval::DeriveOptions o = p.options.derive;
     o.seed = seed;
     o.buildMeshes = false;
     o.buildKeys = false;
+    o.recordForms = true;
     eval::DeriveResult r = interp.Derive(p.shapes, o);
     Surveyed out;
     if (!r.ok) {
@@ -170,19 +188,14 @@ Surveyed SurveyOne(const Prepared &p, const sampler::Aggregate &aggregate, int64
             out.box.Extend(glm::vec3(leaf.scope.WorldFromScope(u * leaf.scope.size)));
         }
     }
-    for (size_t l = 0; l < r.leafNodes.size(); ++l) {
-        uint64_t h = ElementHash(p, r, l);
-        out.config += base::Mix64(h);  // order-free: a set of elements
-        auto it = aggregate.elements.find(h);
-        double k = it == aggregate.elements.end() ? 0 : static_cast<double>(it->second.samples);
-        double f = (k + 0.5) / (n + 1);
-        out.score += std::log(f) - std::log1p(-f);
-    }
+    out.score = typicality.LogProbability(r);
     if (entry) {
         SheetEntry &e = *entry;
         e.caption = "#" + std::to_string(index);
         for (const std::string &c : st.caption) e.caption += "  " + c + " " + AttrText(p, r, c);
-        if (!st.sort.empty()) {
+        if (st.sort == kSortByTypicality) {
+            e.sortNumber = -out.score;  // the most typical first
+        } else if (!st.sort.empty()) {
             e.sortKey = AttrText(p, r, st.sort);
             char *end = nullptr;
             e.sortNumber = std::strtod(e.sortKey.c_str(), &end);
@@ -211,27 +224,24 @@ struct Survey {
     const size_t total = accepted.size();
     out.sheet.resize(std::min<size_t>(static_cast<size_t>(p.study.thumbnails), total));
     std::vector<Surveyed> surveyed(total);
+    std::vector<std::string> names;
+    for (const eval::InitialShape &s : p.shapes) names.push_back(s.name);
+    sampler::Typicality typicality(p.program, aggregate, names);
     tbb::parallel_for(size_t{0}, total, [&](size_t i) {
-        surveyed[i] = SurveyOne(p, aggregate, accepted[i].first, accepted[i].second,
+        surveyed[i] = SurveyOne(p, typicality, accepted[i].first, accepted[i].second,
                                 i < out.sheet.size() ? &out.sheet[i] : nullptr);
     });
     double bestScore = -INFINITY, worstScore = INFINITY;
-    std::map<uint64_t, std::pair<int64_t, size_t>> configurations;  // hash -> (count, first)
+    // The modal hypothesis: the most frequent configuration (attrs and the
+    // forms of the elements) as the aggregate counted it, at its first sample.
+    std::vector<sampler::HypothesisRow> top = sampler::TopHypotheses(aggregate, 1);
     for (size_t i = 0; i < total; ++i) {
         const Surveyed &s = surveyed[i];
         if (s.failed) return "sample " + std::to_string(accepted[i].first) + " no longer derives";
         out.bounds.Extend(s.box);
         if (s.score > bestScore) bestScore = s.score, out.most = i;
         if (s.score < worstScore) worstScore = s.score, out.least = i;
-        auto [it, inserted] = configurations.try_emplace(s.config, 0, i);
-        ++it->second.first;
-    }
-    int64_t modalCount = -1;
-    for (const auto &[h, c] : configurations) {
-        if (c.first > modalCount || (c.first == modalCount && c.second < out.modal)) {
-            modalCount = c.first;
-            out.modal = c.second;
-        }
+        if (!top.empty() && accepted[i].first == top[0].sample) out.modal = i;
     }
     return {};
 }
@@ -519,15 +529,14 @@ struct Renderer {
                                               const sampler::Aggregate &aggregate, uint64_t seed,
                                               const Renderer &renderer, const std::string &dir,
                                               Pictures &out) {
-    const double n = static_cast<double>(aggregate.accepted);
     eval::DeriveResult r = Derive(p, seed);
     render::Scene scene(*renderer.device, r.model, renderer.sceneOptions);
     std::vector<float> freq;
+    std::vector<int64_t> counts;
     for (size_t l = 0; l < r.leafNodes.size(); ++l) {
-        auto it = aggregate.elements.find(ElementHash(p, r, l));
-        freq.push_back(it == aggregate.elements.end()
-                           ? NAN
-                           : static_cast<float>(static_cast<double>(it->second.samples) / n));
+        auto [f, k] = FormFrequency(p, aggregate, r, l);
+        freq.push_back(static_cast<float>(f));
+        counts.push_back(k);
     }
     render::Image8 img = render::RenderFrequencyModel(scene, freq, renderer.camera,
                                                       renderer.environment, renderer.options);
@@ -538,8 +547,7 @@ struct Renderer {
     colored.vertexColors = true;
     for (size_t l = 0; l < colored.leaves.size(); ++l) {
         geom::Leaf &leaf = colored.leaves[l];
-        auto it = aggregate.elements.find(ElementHash(p, r, l));
-        int64_t k = it == aggregate.elements.end() ? 0 : it->second.samples;
+        int64_t k = counts[l];
         sampler::stats::ProportionInterval w =
             sampler::stats::WilsonInterval(k, aggregate.accepted);
         glm::vec3 c = render::Viridis(std::isnan(freq[l]) ? 0.0f : freq[l]);
@@ -551,7 +559,7 @@ struct Renderer {
     }
     err = exporter::ExportGlb(colored, dir + "/frequency_model.glb");
     if (!err.empty()) return err;
-    out.exports.emplace_back("the first hypothesis coloured by element frequency",
+    out.exports.emplace_back("the first hypothesis coloured by how often each element has its form",
                              "frequency_model.glb");
     return {};
 }

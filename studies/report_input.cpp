@@ -61,7 +61,9 @@ std::string WriteStudyReport(const Prepared &p, const std::string &dir, const Pi
         in.images.frequencyMaps.push_back(image(rel, caption));
     if (!pictures.frequencyModel.empty()) {
         in.images.frequencyMaps.push_back(
-            image(pictures.frequencyModel, "The first hypothesis coloured by element frequency"));
+            image(pictures.frequencyModel,
+                  "The first hypothesis coloured by how often each element has its form (its "
+                  "presence and its variant)"));
     }
     CollectCitations(p.program, in.citations);
     if (!comparison.empty()) {

@@ -18,6 +18,10 @@ struct AttrSetting {
     base::FileLoc loc;
 };
 
+// [render] sort = "typicality": the contact sheet from the most to the least
+// typical hypothesis (sampler/typicality.h).
+inline constexpr const char *kSortByTypicality = "typicality";
+
 struct Study {
     std::string path;  // the study file
     std::string dir;   // its folder: relative paths resolve against it
@@ -42,7 +46,7 @@ struct Study {
     int size = 256, spp = 16, thumbnails = 64;
     std::vector<std::string> views = {"persp"};
     std::vector<std::string> caption;
-    std::string sort;
+    std::string sort;                            // an attr, or kSortByTypicality
     std::vector<std::string> maps;               // labels with frequency maps
     base::FileLoc captionLoc, sortLoc, mapsLoc;  // for diagnostics about those names
     bool exr = false;                            // also linear EXR thumbnails with AOVs

@@ -86,7 +86,8 @@ void CheckPictureNames(const Prepared &p, base::DiagnosticSink &sink) {
                        "[render] caption names '" + c + "', which is no attr of the rules");
         }
     }
-    if (!p.study.sort.empty() && !ResolveAttrName(p, p.study.sort, shapeIndex, slotIndex)) {
+    if (!p.study.sort.empty() && p.study.sort != kSortByTypicality &&
+        !ResolveAttrName(p, p.study.sort, shapeIndex, slotIndex)) {
         sink.Error(where(p.study.sortLoc),
                    "[render] sort names '" + p.study.sort + "', which is no attr of the rules");
     }
@@ -417,6 +418,7 @@ int RunStudy(const std::string &studyPath, const RunOptions &options) {
     int64_t chunkCount = (chunked.run.attempts + p.study.chunk - 1) / p.study.chunk;
     t0 = std::chrono::steady_clock::now();
     err = base::WriteFileAtomic(dir + "/samples.csv", ConcatenateRows(p, chunks, chunkCount));
+    if (err.empty()) err = sampler::WriteChunkedForms(chunks, chunkCount, dir + "/forms.csv");
     // The tables name the study, not how it was invoked (-o, --resume,
     // --threads change nothing in them); provenance.json has the command.
     sampler::StudyInfo info = TablesInfo(p, "coniectura study run " + p.study.path);

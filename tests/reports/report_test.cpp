@@ -313,8 +313,10 @@ TEST_F(ReportTest, WritesTheReportAtomically) {
     EXPECT_FALSE(std::filesystem::exists(out / "no"));
 }
 
-// The paper's listing 3 from its rule file: every element is certain (only
-// the window height varies), and the winH test is reported as statistics.md says.
+// The paper's listing 3 from its rule file: every element is present in every
+// hypothesis, but the window height varies, so each window and the walls
+// above and below it vary in form (three each) and only the rest is certain;
+// the winH test is reported as statistics.md says.
 TEST(Report, Listing3MarksItsCertainElements) {
     base::DiagnosticSink sink;
     std::optional<eval::Program> p =
@@ -328,8 +330,21 @@ TEST(Report, Listing3MarksItsCertainElements) {
     in.tables = std::move(*t);
     std::string html = RenderReport(in);
     std::string elements = Between(html, "<table id=\"elements-table\"", "</table>");
-    EXPECT_EQ(Count(elements, "<tr class=\"certain\">"), in.tables.elements.size());
-    EXPECT_EQ(Count(elements, "<tr class=\"uncertain\">"), 0u);
+    size_t form = 0, windows = 0;
+    for (const ElementRow &e : in.tables.elements) {
+        form += e.status == sampler::ElementStatus::VariesInForm;
+        EXPECT_NE(e.status, sampler::ElementStatus::VariesInPresence) << e.key;
+        if (e.label == "Window") {
+            ++windows;
+            EXPECT_EQ(e.status, sampler::ElementStatus::VariesInForm) << e.key;
+            EXPECT_EQ(e.variants, 3) << e.key;
+        }
+    }
+    EXPECT_GT(windows, 0u);
+    EXPECT_EQ(form, 3 * windows);
+    EXPECT_EQ(Count(elements, "<tr class=\"certain\">"), in.tables.elements.size() - form);
+    EXPECT_EQ(Count(elements, "<tr class=\"uncertain\">"), form);
+    EXPECT_EQ(Count(elements, "<span class=\"badge uncertain\">varies in form</span>"), form);
     EXPECT_NE(html.find("<h1>Coniectura study</h1>"), std::string::npos);
     std::string winH = Between(html, "Values of winH", "</svg>");
     EXPECT_EQ(Count(winH, "class=\"bar\""), 3u);

@@ -3,42 +3,20 @@
 #include <gtest/gtest.h>
 
 #include "core/base/file_util.h"
-#include "core/eval/compile.h"
-#include "core/lang/parser.h"
 #include "sampler/chunk_files.h"
 #include "sampler/sampler.h"
 #include "sampler/stats/gof.h"
 #include "sampler/tables.h"
+#include "tests/sampler/programs.h"
 
 namespace coniectura::sampler {
 namespace {
 
 namespace fs = std::filesystem;
 
-eval::Program FromSource(const std::string &source) {
-    base::DiagnosticSink sink;
-    std::optional<lang::Module> m = lang::Parse(source, "test.cga", sink);
-    EXPECT_TRUE(m) << sink.ToString();
-    std::optional<eval::Program> p = eval::CompileModule(*m, sink);
-    EXPECT_TRUE(p) << sink.ToString();
-    return std::move(*p);
-}
-
-eval::Program Listing3() {
-    base::DiagnosticSink sink;
-    std::optional<eval::Program> p =
-        eval::LoadProgram(std::string(CONIECTURA_SOURCE_DIR) + "/rules/paper/listing3.cga", sink);
-    EXPECT_TRUE(p) << sink.ToString();
-    return std::move(*p);
-}
-
-eval::InitialShape Mass(double w, double d, double h) {
-    eval::InitialShape s;
-    s.name = "Mass";
-    s.scope.size = glm::dvec3(w, h, d);
-    s.geometry = geom::Geometry::MakeBox();
-    return s;
-}
+using testing::FromSource;
+using testing::Listing3;
+using testing::Mass;
 
 SampleRun Sample(const eval::Program &p, int64_t n, int threads, uint64_t seed = 1,
                  std::vector<Evidence> evidence = {}, std::string *rows = nullptr) {
@@ -86,7 +64,7 @@ TEST(Sampler, OutputsAreIdenticalForAnyThreadCount) {
     EXPECT_EQ(rows1, rows2);
     EXPECT_EQ(rows1, rows8);
     auto ta = Tables(p, a), tb = Tables(p, b), tc = Tables(p, c);
-    EXPECT_EQ(ta.size(), 8u);
+    EXPECT_EQ(ta.size(), 11u);
     EXPECT_EQ(ta, tb);
     EXPECT_EQ(ta, tc);
 }

@@ -33,6 +33,10 @@ TEST(TableSchemas, DocsListEveryColumnOfEverySchema) {
     ExpectDocumented("samples.csv", SamplesFixedSchema());
     ExpectDocumented("choices.csv", ChoicesSchema());
     ExpectDocumented("elements.csv", ElementsSchema());
+    ExpectDocumented("variants.csv", VariantsSchema());
+    ExpectDocumented("element_sizes.csv", ElementSizesSchema());
+    ExpectDocumented("forms.csv", FormsSchema());
+    ExpectDocumented("hypotheses.csv", HypothesesSchema());
     ExpectDocumented("labels.csv", LabelsSchema());
     ExpectDocumented("attrs.csv", AttrsSchema());
     ExpectDocumented("reports.csv", ReportsSchema());
@@ -78,7 +82,7 @@ TEST(TableSchemas, AttrRowsReadBackAsWritten) {
 TEST(TableSchemas, KeywordCellsNameWhatTheyAccept) {
     base::DiagnosticSink sink;
     std::optional<CsvTable> t =
-        ParseCsv("index,seed,status,h\n0,7,ok,1.5\n1,8,maybe,2\n", "samples.csv", sink);
+        ParseCsv("index,seed,status,form,h\n0,7,ok,,1.5\n1,8,maybe,,2\n", "samples.csv", sink);
     ASSERT_TRUE(t);
     EXPECT_FALSE(ReadSampleTable(*t, sink));
     EXPECT_NE(sink.ToString().find("samples.csv:3:5: error: expected ok, rejected or failed in "

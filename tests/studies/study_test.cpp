@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -234,3 +236,60 @@ TEST_F(Study, HousesGetFloorPlansBesideTheirPictures) {
 }
 
 }  // namespace
+
+namespace {
+
+// The cell of `column` in the row of samples.csv whose index is `index`.
+std::string SampleCell(const std::string &csv, int64_t index, const std::string &column) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    std::stringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+    size_t col = std::find(header.begin(), header.end(), column) - header.begin();
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream l(line);
+        for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+        if (!cells.empty() && cells[0] == std::to_string(index) && col < cells.size())
+            return cells[col];
+    }
+    return "";
+}
+
+}  // namespace
+
+// Listing 3's study (studies/listing3_windows.toml, without its pictures):
+// the window height reads as varying, and the modal hypothesis, the most
+// frequent configuration, has the modal winH 1.5; the contact sheet can be
+// ordered by typicality.
+TEST_F(Study, Listing3WindowsVaryAndTheModalHypothesisHasWinH15) {
+    std::string study = Write("l3.toml", "[study]\nname = \"l3\"\nrules = \"" + kRules +
+                                             "\"\nseed = 2026\nn = 1000\n"
+                                             "[shapes]\nmass = \"20x12x15\"\n"
+                                             "[render]\nthumbnails = 4\nsize = 16\nspp = 1\n"
+                                             "views = []\nsort = \"typicality\"\n"
+                                             "[export]\nmodal = true\ntypical = true\n");
+    Result r = Coniectura("study run " + study + " --quiet -o " + Path("out"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::string elements = *coniectura::base::ReadFile(Path("out/elements.csv"));
+    EXPECT_NE(elements.find("Building/Facade/Floor/Tile/Sub/Window,Window,1000,1000,1,"
+                            "0.996173241514445,1,false,varies in form,3,"),
+              std::string::npos);
+    std::string samples = *coniectura::base::ReadFile(Path("out/samples.csv"));
+    int found = 0;
+    for (const auto &e : fs::directory_iterator(Path("out/exports"))) {
+        std::string name = e.path().stem().string();
+        if (name.rfind("modal_", 0) != 0 && name.rfind("most_typical_", 0) != 0) continue;
+        int64_t index = std::stoll(name.substr(name.rfind('_') + 1));
+        EXPECT_EQ(SampleCell(samples, index, "winH"), "1.5") << name;
+        ++found;
+    }
+    EXPECT_EQ(found, 2);
+    std::string summary = *coniectura::base::ReadFile(Path("out/summary.json"));
+    EXPECT_NE(summary.find("\"distinct\": 3"), std::string::npos) << summary;
+    std::string report = *coniectura::base::ReadFile(Path("out/report.html"));
+    EXPECT_NE(report.find("<b>177</b> certain, <b>216</b> vary in form, <b>0</b> vary in presence"),
+              std::string::npos);
+}
