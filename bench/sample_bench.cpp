@@ -1,5 +1,6 @@
-// Sampling speed with full aggregation: hypotheses per second on 1 and 2
-// threads, and the parallel efficiency. Figures go to bench/README.md.
+// Sampling speed with full aggregation (variants, sizes, hypotheses) and the
+// per-sample records (samples.csv rows with their form, forms.csv):
+// hypotheses per second on 1 and 2 threads, and the parallel efficiency. Figures go to bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_util.h"
@@ -19,9 +20,17 @@ static void Sample(benchmark::State &state, const char *rules, eval::InitialShap
     o.threads = static_cast<int>(state.range(0));
     int64_t samples = 0, rows = 0;
     for (auto _ : state) {
-        sampler::SampleRun run = sampler::RunSamples(
-            p, {shape}, o,
-            [&](const sampler::SampleRow &r) { rows += static_cast<int64_t>(r.cells.size()); });
+        // Per-sample records on: every row formatted as samples.csv has it
+        // (its form included) and forms.csv's rows made, as a run writes them.
+        std::string line;
+        sampler::StreamSink sink(
+            [&](const sampler::SampleRow &r) {
+                line.clear();
+                sampler::AppendSampleRow(r, line);
+                rows += static_cast<int64_t>(line.size());
+            },
+            [&](const std::string &forms) { rows += static_cast<int64_t>(forms.size()); });
+        sampler::SampleRun run = sampler::RunSamples(p, {shape}, o, sink);
         samples += run.aggregate.accepted;
         ++o.seed;
     }

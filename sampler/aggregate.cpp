@@ -243,7 +243,7 @@ ElementStat ElementFrom(const json &e) {
         const json &sk = e.at(7).at(q);
         st.sketches[q].SetShift(sk.at(0).get<int>());
         for (const json &b : sk.at(1))
-            st.sketches[q].bins[b.at(0).get<int64_t>()] = b.at(1).get<int64_t>();
+            st.sketches[q].bins.emplace_back(b.at(0).get<int64_t>(), b.at(1).get<int64_t>());
     }
     st.batchSum = e.at(8).get<double>();
     st.batchSquares = e.at(9).get<double>();

@@ -40,25 +40,50 @@ double BatchMeansSe(double sum, double squares, int64_t batches) {
 
 void QuantileSketch::Add(double v, double tolerance) {
     if (!std::isfinite(v)) return;
-    int64_t q = std::llround(v / tolerance);
-    ++bins[q >> shift_];
-    Coarsen(shift_);
+    int64_t b = std::llround(v / tolerance) >> shift_;
+    if (last_ < bins.size() && bins[last_].first == b) {
+        ++bins[last_].second;
+        return;
+    }
+    auto it = std::lower_bound(bins.begin(), bins.end(), std::make_pair(b, int64_t{0}));
+    if (it != bins.end() && it->first == b) {
+        ++it->second;
+    } else {
+        it = bins.insert(it, {b, 1});
+    }
+    last_ = static_cast<size_t>(it - bins.begin());
+    if (bins.size() > kMaxBins) Coarsen(shift_);
+}
+
+// Adds `count` to `bin` of the sorted `bins` (appending when it is the last).
+static void AddBin(std::vector<std::pair<int64_t, int64_t>> &bins, int64_t bin, int64_t count) {
+    if (!bins.empty() && bins.back().first == bin) {
+        bins.back().second += count;
+        return;
+    }
+    auto it = std::lower_bound(bins.begin(), bins.end(), std::make_pair(bin, int64_t{0}));
+    if (it != bins.end() && it->first == bin) {
+        it->second += count;
+    } else {
+        bins.insert(it, {bin, count});
+    }
 }
 
 void QuantileSketch::Coarsen(int shift) {
     while (shift_ < shift || bins.size() > kMaxBins) {
-        std::map<int64_t, int64_t> coarse;
-        for (const auto &[b, c] : bins) coarse[b >> 1] += c;
+        std::vector<std::pair<int64_t, int64_t>> coarse;
+        for (const auto &[b, c] : bins) AddBin(coarse, b >> 1, c);
         bins = std::move(coarse);
         ++shift_;
     }
+    last_ = 0;
 }
 
 void QuantileSketch::Merge(const QuantileSketch &o) {
     if (o.bins.empty()) return;
     if (o.shift_ > shift_) Coarsen(o.shift_);
     int step = shift_ - o.shift_;
-    for (const auto &[b, c] : o.bins) bins[b >> step] += c;
+    for (const auto &[b, c] : o.bins) AddBin(bins, b >> step, c);
     Coarsen(shift_);
 }
 

@@ -6,7 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <map>
+#include <utility>
 #include <vector>
 
 namespace coniectura::sampler::stats {
@@ -46,7 +46,9 @@ class QuantileSketch {
     // The bin width in units of the tolerance: 2^shift.
     int64_t BinWidth() const { return int64_t{1} << shift_; }
 
-    std::map<int64_t, int64_t> bins;  // bin -> count
+    // (bin, count), sorted by bin: a few bins per element as a rule, so a
+    // sorted vector with the last bin hit remembered beats a tree.
+    std::vector<std::pair<int64_t, int64_t>> bins;
     int shift() const { return shift_; }
     void SetShift(int s) { shift_ = s; }
 
@@ -55,6 +57,7 @@ class QuantileSketch {
     // bins fit.
     void Coarsen(int shift);
     int shift_ = 0;
+    size_t last_ = 0;  // the bin the last value went to
 };
 
 }  // namespace coniectura::sampler::stats
