@@ -1,6 +1,7 @@
 // Sampling speed with full aggregation (variants, sizes, hypotheses) and the
 // per-sample records (samples.csv rows with their form, forms.csv):
-// hypotheses per second on 1 and 2 threads, and the parallel efficiency. Figures go to bench/README.md.
+// hypotheses per second on 1 and 2 threads, and the parallel efficiency. Figures go to
+// bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_util.h"
