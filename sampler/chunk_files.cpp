@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <string_view>
+#include <unordered_set>
 
 #include "core/base/file_util.h"
 
@@ -49,12 +51,11 @@ std::string ChunkFileSink::Take(const SampleChunk &chunk, bool resumed) {
     }
     if (resumed) {
         ++resumed_;
-        ledger_.Take(chunk, nullptr);
         return "";
     }
     std::string rows, forms;
     for (const SampleRow &r : chunk.rows) AppendSampleRow(r, rows);
-    ledger_.Take(chunk, &forms);
+    FormLedger().Take(chunk, &forms);  // every form of the chunk: no earlier chunk is known
     // The aggregate last: a chunk counts as done only once it exists.
     std::string err = base::WriteFileAtomic(Path(chunk.index, "csv"), rows);
     if (err.empty()) err = base::WriteFileAtomic(Path(chunk.index, "forms"), forms);
@@ -79,8 +80,25 @@ std::string WriteChunkedForms(const std::string &dir, int64_t count, const std::
     std::string tmp = path + ".tmp";
     std::ofstream out(tmp, std::ios::binary);
     out << CsvHeader(FormsSchema());
-    for (int64_t k = 0; k < count; ++k)
-        out << base::ReadFile(ChunkPath(dir, k, "forms")).value_or("");
+    // A form's rows are consecutive in a chunk's file and begin with its id.
+    std::unordered_set<std::string> written;
+    for (int64_t k = 0; k < count; ++k) {
+        std::string text = base::ReadFile(ChunkPath(dir, k, "forms")).value_or("");
+        std::string_view block;
+        bool keep = false;
+        for (size_t at = 0; at < text.size();) {
+            size_t end = text.find('\n', at);
+            end = end == std::string::npos ? text.size() : end + 1;
+            std::string_view line(text.data() + at, end - at);
+            std::string_view id = line.substr(0, line.find(','));
+            if (id != block) {
+                block = id;
+                keep = written.insert(std::string(id)).second;
+            }
+            if (keep) out << line;
+            at = end;
+        }
+    }
     out.close();
     if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) {
         std::remove(tmp.c_str());

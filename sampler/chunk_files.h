@@ -4,9 +4,12 @@
 // kill -9) resumes where it was and ends byte-identical to an uninterrupted
 // one. Chunk k is three files in the folder: chunk-0000000k.csv, its rows as
 // samples.csv writes them (without the header line), chunk-0000000k.forms,
-// the forms.csv rows of the forms no earlier chunk had (FormLedger), and
+// the forms.csv rows of every form its accepted samples have (each once), and
 // chunk-0000000k.json, its aggregate (Aggregate::ToJson). Each is written
 // atomically, the aggregate last: a chunk counts as done only once it exists.
+// A chunk's files depend on nothing but the chunk, so chunk k is the same
+// bytes whichever process made it (shards, MPI ranks, a resumed run); forms
+// are listed once across chunks only when forms.csv is written.
 
 #include <cstdint>
 #include <string>
@@ -42,7 +45,6 @@ class ChunkFileSink : public ChunkSink {
     std::vector<std::string> columns_;
     std::vector<std::pair<int64_t, uint64_t>> accepted_;
     int64_t resumed_ = 0, taken_ = 0;
-    FormLedger ledger_;
 };
 
 // samples.csv of a chunked run: the header for `columns`, then the rows of
@@ -51,7 +53,8 @@ std::string ChunkedSamplesCsv(const std::string &dir, int64_t count,
                               const std::vector<std::string> &columns);
 
 // Writes forms.csv of a chunked run to `path` (atomically), streaming the
-// forms files of chunks 0 … count - 1 of `dir`. Returns an error or "".
+// forms files of chunks 0 … count - 1 of `dir` and keeping each form where it
+// first appears (as FormLedger does in memory). Returns an error or "".
 [[nodiscard]] std::string WriteChunkedForms(const std::string &dir, int64_t count,
                                             const std::string &path);
 

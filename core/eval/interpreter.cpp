@@ -288,7 +288,9 @@ int64_t Quantised(double v) {
 // LeafForm::variant of a leaf shape labelled `symbolHash`.
 uint64_t FormVariant(const Shape &s, uint64_t symbolHash) {
     const glm::dvec3 &size = s.scope.size;
-    uint64_t h = base::Hash(symbolHash, static_cast<uint64_t>(s.asset + 1), s.pathChoices,
+    // The asset by its name as written (never its address: ids must not vary between runs).
+    uint64_t asset = s.asset ? base::HashString(s.asset->name) : 0;
+    uint64_t h = base::Hash(symbolHash, asset, s.pathChoices,
                             static_cast<uint64_t>(s.geometry.kind), s.geometry.flatAxis);
     for (int a = 0; a < 3; ++a) h = base::HashCombine(h, static_cast<uint64_t>(Quantised(size[a])));
     if (s.geometry.kind != Geometry::Kind::Faces || !s.geometry.faces) return h;
