@@ -24,15 +24,15 @@ int64_t ChunkSize(const SampleOptions &options) {
     return size;
 }
 
-namespace {
-
-const eval::CExpr &InitOf(const eval::Program &program, int32_t slot,
-                          const std::vector<eval::AttrOverride> &overrides) {
+const eval::CExpr &AttrInit(const eval::Program &program, int32_t slot,
+                            const std::vector<eval::AttrOverride> &overrides) {
     for (const eval::AttrOverride &o : overrides) {
         if (o.slot == slot) return o.expr;
     }
     return program.attrs[slot].init;
 }
+
+namespace {
 
 // Adds the distribution of `e` scaled by `weight` to `out`; false when the
 // expression is not a literal or a stochastic choice of such.
@@ -180,13 +180,13 @@ class Runner {
 bool IsContinuousAttr(const eval::Program &program, int32_t slot,
                       const std::vector<eval::AttrOverride> &overrides) {
     std::map<std::string, double> d;
-    return !Distribution(program, InitOf(program, slot, overrides), 1.0, d);
+    return !Distribution(program, AttrInit(program, slot, overrides), 1.0, d);
 }
 
 std::vector<std::pair<std::string, double>> DeclaredDistribution(
     const eval::Program &program, int32_t slot, const std::vector<eval::AttrOverride> &overrides) {
     std::map<std::string, double> d;
-    if (!Distribution(program, InitOf(program, slot, overrides), 1.0, d)) return {};
+    if (!Distribution(program, AttrInit(program, slot, overrides), 1.0, d)) return {};
     return {d.begin(), d.end()};
 }
 

@@ -164,6 +164,10 @@ class StreamSink : public ChunkSink {
 Aggregate NewAggregate(const eval::Program &program, const std::vector<eval::InitialShape> &shapes,
                        const SampleOptions &options);
 
+// An attr's initial expression for a run: its override, else its declaration.
+const eval::CExpr &AttrInit(const eval::Program &program, int32_t slot,
+                            const std::vector<eval::AttrOverride> &overrides);
+
 // Whether an attr is continuous (values kept for histograms and KS) rather
 // than discrete: its initial value is not a literal nor a stochastic choice
 // among literals.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +30,16 @@ std::string SiteName(const eval::ChoiceSite &s) {
 
 }  // namespace
 
+namespace {
+
+// The choice sites of stochastic blocks in `e`.
+void SitesOf(const eval::CExpr &e, std::set<int32_t> &out) {
+    if (e.op == eval::ExprOp::Stochastic) out.insert(e.site);
+    for (const eval::CExpr &k : e.kids) SitesOf(k, out);
+}
+
+}  // namespace
+
 std::vector<GofRow> GoodnessOfFitTable(const eval::Program &program, const SampleRun &run,
                                        const StudyInfo &info) {
     std::vector<GofRow> rows;
@@ -52,9 +63,19 @@ std::vector<GofRow> GoodnessOfFitTable(const eval::Program &program, const Sampl
         r.text = g.ToString();
         rows.push_back(std::move(r));
     };
+    // One test per subject: the sites of an attr's declared distribution are
+    // tested as that attr (below), not a second time as sites.
+    std::set<int32_t> ofAttrs;
+    for (size_t slot = 0; slot < program.attrs.size(); ++slot) {
+        if (program.attrs[slot].isConst) continue;
+        if (DeclaredDistribution(program, static_cast<int32_t>(slot), info.overrides).size() < 2)
+            continue;
+        SitesOf(AttrInit(program, static_cast<int32_t>(slot), info.overrides), ofAttrs);
+    }
     for (size_t s = 0; s < program.sites.size(); ++s) {
         const eval::ChoiceSite &site = program.sites[s];
         if (site.isCase) continue;  // conditions declare no probabilities
+        if (ofAttrs.count(static_cast<int32_t>(s))) continue;
         add("site " + SiteName(site), SubjectKind::Choice, a.siteCounts[s], site.probabilities);
     }
     size_t attrCount = program.attrs.size();

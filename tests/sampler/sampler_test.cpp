@@ -85,6 +85,23 @@ TEST(Sampler, Listing3WinHFollowsItsDeclaredProbabilities) {
     EXPECT_EQ(obs[0] + obs[1] + obs[2], 100000);
 }
 
+// gof.csv holds one test per subject: an attr declared by a stochastic block
+// is tested as the attr, and its block is not tested again as a site; other
+// sites (in rules) are tested as sites.
+TEST(Sampler, GofTestsAnAttrOnceAndOtherSitesAsSites) {
+    eval::Program p = FromSource(
+        "attr h = 60%: 3 else: 4\n"
+        "attr k = 30%: 1 else: 2\n"
+        "@StartRule\nLot --> 50%: X. else: Y.\n");
+    SampleRun run = Sample(p, 400, 0, 9);
+    StudyInfo info;
+    info.shapeNames = {"Mass"};
+    info.fixedAttrs = {{}};
+    std::vector<std::string> subjects;
+    for (const GofRow &r : GoodnessOfFitTable(p, run, info)) subjects.push_back(r.subject);
+    EXPECT_EQ(subjects, (std::vector<std::string>{"site test.cga:4:9 (Lot)", "attr h", "attr k"}));
+}
+
 // Nested stochastic blocks multiply: X 0.5 * 0.3, Y 0.5 * 0.7, Z 0.5.
 TEST(Sampler, NestedStochasticBlocksGiveProductProbabilities) {
     eval::Program p = FromSource("Lot --> 50%: 30%: X. else: Y. else: Z.\n");
