@@ -256,9 +256,12 @@ std::string ChoicesSection(const ReportInput &in, const CitationIndex &cites) {
             "<tr><td class=\"key\">" + Escape(loc) + "</td><td>" + Escape(c.owner) + "</td><td>" +
             Escape(sampler::ToString(c.kind)) + "</td><td>" + Escape(c.label) + "</td>" +
             NumTd(c.declaredP, std::isnan(c.declaredP) ? "–" : Proportion(c.declaredP)) +
-            "<td class=\"num\" data-v=\"" + Number(c.frequency, 17) + "\">" + Meter(c.frequency) +
-            "</td>" + CiTd(c.wilsonLo, c.wilsonHi) + Count(c.count, c.visits) + "<td>" +
-            cites.Marks(cites.For({c.owner})) + "</td></tr>\n";
+            // A block no hypothesis reached has no observed frequency to show.
+            (c.visits == 0 ? std::string("<td class=\"num\" data-v=\"-1\">n/a (not visited)</td>"
+                                         "<td class=\"num\" data-v=\"-1\">–</td>")
+                           : "<td class=\"num\" data-v=\"" + Number(c.frequency, 17) + "\">" +
+                                 Meter(c.frequency) + "</td>" + CiTd(c.wilsonLo, c.wilsonHi)) +
+            Count(c.count, c.visits) + "<td>" + cites.Marks(cites.For({c.owner})) + "</td></tr>\n";
     }
     body += "</tbody></table></div>";
     return Section("choices", "Choice sites", body);

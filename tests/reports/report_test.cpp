@@ -87,6 +87,22 @@ TEST_F(ReportTest, ShowsEveryTableWithItsRows) {
     EXPECT_NE(html.find("<html lang=\"en\">"), std::string::npos);
 }
 
+// A block no hypothesis reached shows no observed frequency (not ".000"
+// beside its declared probability).
+TEST_F(ReportTest, SaysWhichChoiceSitesWereNeverVisited) {
+    ReportInput in = Input();
+    ASSERT_FALSE(in.tables.choices.empty());
+    EXPECT_EQ(Count(RenderReport(in), "n/a (not visited)"), 0u);
+    ChoiceRow &c = in.tables.choices.front();
+    c.count = c.visits = 0;
+    c.frequency = 0;
+    c.wilsonLo = 0;
+    c.wilsonHi = 1;
+    std::string table = Between(RenderReport(in), "<table id=\"choices-table\"", "</table>");
+    EXPECT_EQ(Count(table, "n/a (not visited)"), 1u);
+    EXPECT_EQ(Count(Between(table, "<tbody>", "</tbody>"), "<tr"), in.tables.choices.size());
+}
+
 TEST_F(ReportTest, PrintsTheGoodnessOfFitTestsApaStyleWithCorrectedPValues) {
     std::string html = RenderReport(Input());
     std::string gof = Between(html, "<table id=\"gof-table\"", "</table>");
