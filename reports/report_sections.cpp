@@ -401,8 +401,10 @@ std::string GofSection(const ReportInput &in) {
     const size_t m = t.gof.size();
     std::string body =
         "<p class=\"note\">Are the sampled frequencies what the rules declare? One test per "
-        "discrete attr with more than one value and per other stochastic choice site (the "
-        "sites of an attr's declaration are tested once, as the attr): Pearson's "
+        "discrete attr with more than one value, per continuous attr declared "
+        "<code>rand(a, b)</code> (a one-sample Kolmogorov–Smirnov test against U(a, b)) and "
+        "per other stochastic choice site (the sites of an attr's declaration are tested "
+        "once, as the attr). Counts: Pearson's "
         "χ² when every expected count is at least 5; otherwise the exact multinomial test, "
         "enumerated when it has at most a million outcomes, else estimated from 100,000 "
         "seeded Monte Carlo draws (standard error at most .0016). "

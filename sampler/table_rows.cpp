@@ -396,7 +396,8 @@ const Schema<GofRow> &GofSchema() {
         Text<&R::method>(
             "method",
             "Pearson chi-squared when every expected count is at least 5; else the exact "
-            "multinomial test, or its Monte Carlo estimate past 10^6 outcomes"),
+            "multinomial test, or its Monte Carlo estimate past 10^6 outcomes; for a "
+            "continuous attr, one-sample Kolmogorov-Smirnov against U(a, b)"),
         Number<&R::statistic>("statistic", "the test statistic"),
         Number<&R::df>("df", "degrees of freedom"),
         Number<&R::p>("p", "p-value"),

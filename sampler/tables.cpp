@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "sampler/csv.h"
 #include "sampler/stats/gof.h"
 #include "sampler/stats/intervals.h"
+#include "sampler/stats/ks.h"
 #include "sampler/stats/multiple.h"
 #include "sampler/stats/variation.h"
 #include "sampler/table_rows.h"
@@ -32,10 +34,56 @@ std::string SiteName(const eval::ChoiceSite &s) {
 
 namespace {
 
+// A literal number (`2`, `-2`), or nothing.
+std::optional<double> LiteralNumber(const eval::CExpr &e) {
+    if (e.op == eval::ExprOp::Literal && std::holds_alternative<double>(e.literal))
+        return std::get<double>(e.literal);
+    if (e.op == eval::ExprOp::Neg && e.kids.size() == 1) {
+        if (std::optional<double> x = LiteralNumber(e.kids[0])) return -*x;
+    }
+    return std::nullopt;
+}
+
+// [lo, hi] when `e` is `rand()`, `rand(hi)` or `rand(lo, hi)` with literal
+// bounds: an attr declared uniform, which a one-sample KS test can check.
+std::optional<std::pair<double, double>> UniformBounds(const eval::CExpr &e) {
+    if (e.op != eval::ExprOp::Builtin ||
+        static_cast<eval::BuiltinId>(e.sub) != eval::BuiltinId::Rand)
+        return std::nullopt;
+    std::vector<double> v;
+    for (const eval::CExpr &k : e.kids) {
+        std::optional<double> x = LiteralNumber(k);
+        if (!x) return std::nullopt;
+        v.push_back(*x);
+    }
+    std::pair<double, double> b{0.0, 1.0};
+    if (v.size() == 1) b.second = v[0];
+    if (v.size() == 2) b = {v[0], v[1]};
+    if (v.size() > 2 || !(b.first < b.second)) return std::nullopt;
+    return b;
+}
+
 // The choice sites of stochastic blocks in `e`.
 void SitesOf(const eval::CExpr &e, std::set<int32_t> &out) {
     if (e.op == eval::ExprOp::Stochastic) out.insert(e.site);
     for (const eval::CExpr &k : e.kids) SitesOf(k, out);
+}
+
+// The one-sample KS test of a continuous attr's values against U(lo, hi).
+GofRow UniformKsRow(const std::string &name, const AttrStat &st, std::pair<double, double> b) {
+    stats::KsResult k = stats::KsOneSample(st.values, [b](double x) {
+        return std::clamp((x - b.first) / (b.second - b.first), 0.0, 1.0);
+    });
+    GofRow r;
+    r.subject = "attr " + name;
+    r.kind = SubjectKind::Attr;
+    r.method = k.method + " against U(" + CsvNumber(b.first) + ", " + CsvNumber(b.second) + ")";
+    r.statistic = k.statistic;
+    r.df = 0;
+    r.p = k.pValue;
+    r.n = static_cast<int64_t>(st.values.size());
+    r.text = k.ToString();
+    return r;
 }
 
 }  // namespace
@@ -85,8 +133,16 @@ std::vector<GofRow> GoodnessOfFitTable(const eval::Program &program, const Sampl
                 continue;
             auto declared =
                 DeclaredDistribution(program, static_cast<int32_t>(slot), info.overrides);
-            if (declared.size() < 2) continue;  // a fixed value tests nothing
             const AttrStat &st = a.attrs[shape * attrCount + slot];
+            std::string name = program.attrs[slot].name;
+            if (info.shapeNames.size() > 1) name = info.shapeNames[shape] + "." + name;
+            if (declared.empty()) {  // continuous: a uniform declaration is tested by KS
+                auto bounds =
+                    UniformBounds(AttrInit(program, static_cast<int32_t>(slot), info.overrides));
+                if (bounds && !st.values.empty()) rows.push_back(UniformKsRow(name, st, *bounds));
+                continue;
+            }
+            if (declared.size() < 2) continue;  // a fixed value tests nothing
             std::vector<int64_t> obs;
             std::vector<double> p;
             for (const auto &[value, prob] : declared) {
@@ -99,8 +155,6 @@ std::vector<GofRow> GoodnessOfFitTable(const eval::Program &program, const Sampl
                                          [&](const auto &d) { return d.first == value; });
                 if (!known) obs.push_back(count), p.push_back(0.0);
             }
-            std::string name = program.attrs[slot].name;
-            if (info.shapeNames.size() > 1) name = info.shapeNames[shape] + "." + name;
             add("attr " + name, SubjectKind::Attr, obs, p);
         }
     }

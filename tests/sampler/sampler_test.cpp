@@ -102,6 +102,30 @@ TEST(Sampler, GofTestsAnAttrOnceAndOtherSitesAsSites) {
     EXPECT_EQ(subjects, (std::vector<std::string>{"site test.cga:4:9 (Lot)", "attr h", "attr k"}));
 }
 
+// A continuous attr declared `rand(a, b)` is tested by a one-sample KS test
+// against U(a, b): the sampled values pass; values squeezed into the lower
+// third of the range fail.
+TEST(Sampler, GofTestsUniformAttrsWithKs) {
+    eval::Program p = FromSource("attr u = rand(2, 5)\nattr v = rand(1)\n@StartRule\nLot --> X.\n");
+    SampleRun run = Sample(p, 2000, 0, 4);
+    StudyInfo info;
+    info.shapeNames = {"Mass"};
+    info.fixedAttrs = {{}};
+    std::vector<GofRow> rows = GoodnessOfFitTable(p, run, info);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].subject, "attr u");
+    EXPECT_EQ(rows[0].method, "one-sample Kolmogorov-Smirnov, exact against U(2, 5)");
+    EXPECT_EQ(rows[0].n, 2000);
+    EXPECT_GT(rows[0].p, 1e-4);  // false-failure rate 1e-4
+    EXPECT_EQ(rows[1].method, "one-sample Kolmogorov-Smirnov, exact against U(0, 1)");
+    EXPECT_GT(rows[1].p, 1e-4);
+    AttrStat &u = run.aggregate.attrs[static_cast<size_t>(p.attrByName.at("u"))];
+    for (double &x : u.values) x = 2 + (x - 2) / 3;  // all in [2, 3]
+    rows = GoodnessOfFitTable(p, run, info);
+    EXPECT_NEAR(rows[0].statistic, 2.0 / 3.0, 0.05);
+    EXPECT_LT(rows[0].p, 1e-100);
+}
+
 // Nested stochastic blocks multiply: X 0.5 * 0.3, Y 0.5 * 0.7, Z 0.5.
 TEST(Sampler, NestedStochasticBlocksGiveProductProbabilities) {
     eval::Program p = FromSource("Lot --> 50%: 30%: X. else: Y. else: Z.\n");
