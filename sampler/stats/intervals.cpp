@@ -4,6 +4,7 @@
 #include <boost/math/distributions/binomial.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "sampler/stats/apa.h"
@@ -74,12 +75,36 @@ ProportionInterval ClopperPearsonInterval(int64_t successes, int64_t trials, dou
     return r;
 }
 
+namespace {
+
+// A proportion with three decimals (".600"), or, below .001 where that would
+// read ".000", with three significant digits ("1.00e-9").
+std::string Proportion3(double x) {
+    if (x <= 0.0 || x >= 0.001) return FormatUnit(x, 3);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2e", x);
+    std::string s = buf;  // "1.00e-09": drop the exponent's leading zero and sign padding
+    size_t e = s.find('e');
+    std::string mantissa = s.substr(0, e), exponent = s.substr(e + 1);
+    bool negative = exponent[0] == '-';
+    exponent = exponent.substr(1);
+    while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+    return mantissa + "e" + (negative ? "-" : "") + exponent;
+}
+
+// The confidence level as given: .95 is "95", .999999 is "99.9999".
+std::string Percent(double confidence) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", confidence * 100.0);
+    return buf;
+}
+
+}  // namespace
+
 std::string ProportionInterval::ToString() const {
     if (!Ok()) return method + " interval: invalid (" + error + ")";
-    const double percent = confidence * 100.0;
-    const bool whole = std::abs(percent - std::round(percent)) < 1e-9;
-    return "p̂ = " + FormatUnit(estimate, 3) + ", " + FormatStatistic(percent, whole ? 0 : 1) +
-           "% CI [" + FormatUnit(lower, 3) + ", " + FormatUnit(upper, 3) + "] (" + method +
+    return "p̂ = " + Proportion3(estimate) + ", " + Percent(confidence) + "% CI [" +
+           Proportion3(lower) + ", " + Proportion3(upper) + "] (" + method +
            "), k = " + std::to_string(successes) + ", n = " + std::to_string(trials);
 }
 

@@ -100,6 +100,13 @@ TEST(StatsIntervals, ToString) {
     EXPECT_EQ(WilsonInterval(600, 1000).ToString(),
               "p̂ = .600, 95% CI [.569, .630] (Wilson score), k = 600, n = 1000");
     EXPECT_EQ(ClopperPearsonInterval(600, 1000, 0.99).ToString().substr(0, 18), "p̂ = .600, 99% CI");
+    // Below .001, three significant digits instead of ".000"; the level as given.
+    EXPECT_EQ(WilsonInterval(1, 1'000'000'000, 0.999999)
+                  .ToString()
+                  .rfind("p̂ = 1.00e-9, 99.9999% CI [3.86e-11, 2.59e-8] (Wilson score)", 0),
+              0u);
+    EXPECT_EQ(ClopperPearsonInterval(600, 1000, 0.975).ToString().rfind("p̂ = .600, 97.5% CI", 0),
+              0u);
 }
 
 }  // namespace
