@@ -192,45 +192,30 @@ bool ParseEdgeSelector(std::string_view name, SetbackPart &part) {
 // The parts of a setback-like block. `shapeSelector`: shapeL/U/O's `shape | remainder`.
 std::shared_ptr<SetbackArgs> CompileEdgeParts(const OpCall &call, OpCompiler &c, CItem &item,
                                               bool shapeSelector) {
-    const lang::PartGroup &g = *call.item.block;
     auto args = std::make_shared<SetbackArgs>();
-    const std::string name(call.sig.name);
-    if (g.repeat) c.Error(g.loc, name + " parts cannot repeat ('*')");
-    for (const lang::Part &p : g.parts) {
-        if (p.group) {
-            c.Error(p.loc, name + " parts cannot be nested groups");
-            continue;
-        }
-        SetbackPart part;
-        part.loc = p.loc;
-        part.merged = p.op != lang::PartOp::Colon;
-        bool known = false;
-        if (p.key && p.prefix == lang::SizePrefix::Absolute) {
-            if (p.key->kind == lang::Expr::Kind::Name) {
-                if (shapeSelector) {
-                    known = p.key->text == "shape" || p.key->text == "remainder";
-                    part.sel = p.key->text == "shape" ? EdgeSel::Shape : EdgeSel::Remainder;
-                } else {
-                    known = ParseEdgeSelector(p.key->text, part);
-                }
-            } else if (!shapeSelector && p.key->kind == lang::Expr::Kind::Number &&
-                       p.key->number >= 0 && p.key->number == std::floor(p.key->number)) {
-                part.sel = EdgeSel::Index;
-                part.index = static_cast<int32_t>(p.key->number);
-                known = true;
-            }
-        }
-        if (!known) {
-            c.Error(p.loc, shapeSelector
-                               ? name + " selector: expected shape or remainder"
-                               : "setback selector: expected front, back, left, right, top, "
-                                 "bottom, side, all, remainder, object.*, world.*, street.* or "
-                                 "an edge index");
-            continue;
-        }
-        part.body = CompilePartBody(p, c, item);
-        args->parts.push_back(part);
+    if (shapeSelector) {
+        args->parts = CompileSelectorParts<SetbackPart>(
+            call, c, item, "shape or remainder", [](const lang::Expr &key, SetbackPart &part) {
+                part.sel = key.text == "shape" ? EdgeSel::Shape : EdgeSel::Remainder;
+                return key.kind == lang::Expr::Kind::Name &&
+                       (key.text == "shape" || key.text == "remainder");
+            });
+        return args;
     }
+    args->parts = CompileSelectorParts<SetbackPart>(
+        call, c, item,
+        "front, back, left, right, top, bottom, side, all, remainder, object.*, world.*, "
+        "street.* or an edge index",
+        [](const lang::Expr &key, SetbackPart &part) {
+            if (key.kind == lang::Expr::Kind::Name) return ParseEdgeSelector(key.text, part);
+            if (key.kind == lang::Expr::Kind::Number && key.number >= 0 &&
+                key.number == std::floor(key.number)) {
+                part.sel = EdgeSel::Index;
+                part.index = static_cast<int32_t>(key.number);
+                return true;
+            }
+            return false;
+        });
     return args;
 }
 

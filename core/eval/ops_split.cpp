@@ -175,47 +175,32 @@ std::shared_ptr<const OpArgs> CompileComp(const OpCall &call, OpCompiler &c, CIt
         {"world.down", CompSelector::Bottom},
         {"world.side", CompSelector::Side},
     };
-    const lang::PartGroup &g = *call.item.block;
     auto args = std::make_shared<CompArgs>();
-    if (g.repeat) c.Error(g.loc, "comp parts cannot repeat ('*')");
-    for (const lang::Part &p : g.parts) {
-        if (p.group) {
-            c.Error(p.loc, "comp parts cannot be nested groups");
-            continue;
-        }
-        CompPart part;
-        part.loc = p.loc;
-        part.merged = p.op != lang::PartOp::Colon;
-        bool known = false;
-        if (p.key && p.prefix == lang::SizePrefix::Absolute) {
-            if (p.key->kind == lang::Expr::Kind::Name) {
+    args->parts = CompileSelectorParts<CompPart>(
+        call, c, item,
+        "front, back, left, right, top, bottom, side, vertical, horizontal, aslant, nutant, all, "
+        "inside, border, object.*, world.* or a face index",
+        [](const lang::Expr &key, CompPart &part) {
+            if (key.kind == lang::Expr::Kind::Name) {
                 for (const auto &[name, sel] : kSelectors) {
-                    if (p.key->text == name) {
-                        part.selector = sel;
-                        part.name = name;
-                        part.frame = name.rfind("object.", 0) == 0  ? 1
-                                     : name.rfind("world.", 0) == 0 ? 2
-                                                                    : 0;
-                        known = true;
-                    }
+                    if (key.text != name) continue;
+                    part.selector = sel;
+                    part.name = name;
+                    part.frame = name.rfind("object.", 0) == 0  ? 1
+                                 : name.rfind("world.", 0) == 0 ? 2
+                                                                : 0;
+                    return true;
                 }
-            } else if (p.key->kind == lang::Expr::Kind::Number && p.key->number >= 0 &&
-                       p.key->number == static_cast<double>(static_cast<int>(p.key->number))) {
-                part.selector = CompSelector::Index;
-                part.faceIndex = static_cast<int32_t>(p.key->number);
-                known = true;
+                return false;
             }
-        }
-        if (!known) {
-            c.Error(p.loc,
-                    "comp selector: expected front, back, left, right, top, bottom, "
-                    "side, vertical, horizontal, aslant, nutant, all, inside, border, "
-                    "object.*, world.* or a face index");
-            continue;
-        }
-        part.body = CompilePartBody(p, c, item);
-        args->parts.push_back(part);
-    }
+            if (key.kind == lang::Expr::Kind::Number && key.number >= 0 &&
+                key.number == static_cast<double>(static_cast<int>(key.number))) {
+                part.selector = CompSelector::Index;
+                part.faceIndex = static_cast<int32_t>(key.number);
+                return true;
+            }
+            return false;
+        });
     return args;
 }
 

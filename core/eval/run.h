@@ -199,6 +199,36 @@ inline int32_t CompilePartBody(const lang::Part &p, OpCompiler &c, CItem &item) 
     return body;
 }
 
+// The parts of a selector block (comp, setback, shapeL/U/O) of `call`: for
+// each part, `classify(key, part)` reads its key (absolute, not a group) into
+// a Part (with fields loc, merged, body) and says whether it is a selector;
+// known parts get their body compiled. A repeated block, nested groups and
+// unknown keys are errors (`expected` names the selectors).
+template <typename Part, typename Classify>
+std::vector<Part> CompileSelectorParts(const OpCall &call, OpCompiler &c, CItem &item,
+                                       const std::string &expected, Classify classify) {
+    const lang::PartGroup &g = *call.item.block;
+    const std::string name(call.sig.name);
+    std::vector<Part> parts;
+    if (g.repeat) c.Error(g.loc, name + " parts cannot repeat ('*')");
+    for (const lang::Part &p : g.parts) {
+        if (p.group) {
+            c.Error(p.loc, name + " parts cannot be nested groups");
+            continue;
+        }
+        Part part;
+        part.loc = p.loc;
+        part.merged = p.op != lang::PartOp::Colon;
+        if (!p.key || p.prefix != lang::SizePrefix::Absolute || !classify(*p.key, part)) {
+            c.Error(p.loc, name + " selector: expected " + expected);
+            continue;
+        }
+        part.body = CompilePartBody(p, c, item);
+        parts.push_back(part);
+    }
+    return parts;
+}
+
 // ---------------------------------------------------------------------------
 // Expressions and attrs (interpreter.cpp)
 
