@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "core/base/file_util.h"
@@ -60,16 +61,20 @@ bool Gather(const ShardFolder &from, const std::string &to) {
         std::string name = e.path().filename().string();
         if (name.rfind("chunk-", 0) != 0 || name.find(".tmp") != std::string::npos) continue;
         fs::path target = fs::path(to) / name;
+        std::optional<std::string> bytes = base::ReadFile(e.path().string());
+        if (!bytes) {
+            std::cerr << "coniectura study merge: cannot read " << e.path().string() << '\n';
+            return false;
+        }
         if (fs::exists(target)) {
-            if (base::ReadFile(target.string()) != base::ReadFile(e.path().string())) {
+            if (base::ReadFile(target.string()) != bytes) {
                 std::cerr << "coniectura study merge: " << e.path().string() << " differs from "
                           << target.string() << ": the shards do not come from one study\n";
                 return false;
             }
             continue;
         }
-        std::string err =
-            base::WriteFileAtomic(target.string(), base::ReadFile(e.path().string()).value_or(""));
+        std::string err = base::WriteFileAtomic(target.string(), *bytes);
         if (!err.empty()) {
             std::cerr << "coniectura study merge: " << err << '\n';
             return false;
@@ -112,6 +117,13 @@ int MergeShards(const std::vector<std::string> &dirs, RunOptions options) {
     }
     if (options.output.empty()) options.output = dirs[0];
     std::string to = options.output + "/.chunks";
+    // An output folder holding chunks of other inputs is not merged into.
+    std::optional<std::string> held = base::ReadFile(to + "/fingerprint");
+    if (held && *held != shards[0].fingerprint) {
+        std::cerr << "coniectura study merge: " << options.output
+                  << " holds chunks of other inputs than the shards; merge into another folder\n";
+        return kExitData;
+    }
     std::error_code ec;
     fs::create_directories(to, ec);
     if (ec) {

@@ -260,6 +260,16 @@ TEST_F(Study, MergeRefusesFoldersThatAreNotShardsOfOneStudy) {
     EXPECT_NE(r.output.find(Path("b") + " holds shards of other inputs than " + Path("a")),
               std::string::npos)
         << r.output;
+    // Nor into a folder that holds another study's chunks: nothing is written there.
+    ASSERT_EQ(Coniectura("study run " + a + " --quiet -o " + Path("other")).code, 0);
+    std::string before = *coniectura::base::ReadFile(Path("other/samples.csv"));
+    r = Coniectura("study merge " + Path("b") + " -o " + Path("other"));
+    EXPECT_EQ(r.code, 65);
+    EXPECT_NE(r.output.find(Path("other") + " holds chunks of other inputs than the shards"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(*coniectura::base::ReadFile(Path("other/samples.csv")), before);
+    EXPECT_FALSE(fs::exists(Path("other/.chunks/chunk-00000001.json")));
     fs::create_directories(Path("empty"));
     r = Coniectura("study merge " + Path("empty"));
     EXPECT_EQ(r.code, 65);
