@@ -538,8 +538,10 @@ struct Renderer {
         freq.push_back(static_cast<float>(f));
         counts.push_back(k);
     }
-    render::Image8 img = render::RenderFrequencyModel(scene, freq, renderer.camera,
-                                                      renderer.environment, renderer.options);
+    render::FrequencyModelOptions model;
+    model.legend.title = "frequency of each element's form";
+    render::Image8 img = render::RenderFrequencyModel(
+        scene, freq, renderer.camera, renderer.environment, renderer.options, model);
     std::string err = render::WritePng(dir + "/frequency_model.png", img);
     if (!err.empty()) return err;
     out.frequencyModel = "frequency_model.png";
