@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Node tools of the tests (the Khronos glTF validator and
-# playwright-core for the report's browser check, pinned in
-# tools/node/package.json and package-lock.json) into tools/node/node_modules.
-# Idempotent: does nothing when the pinned version is already installed. Never
+# Installs the Node tools of the tests and the report (the Khronos glTF
+# validator, playwright-core for the report's browser checks, three.js and
+# esbuild for the report's hypothesis browser, pinned in
+# tools/node/package.json and package-lock.json) into tools/node/node_modules,
+# then bundles three.js for the report (tools/node/three-bundle.mjs).
+# Idempotent: does nothing when the pinned versions are installed and the
+# bundle is newer than its inputs. Never
 # fails the build: without node/npm, or when the registry cannot be reached, it
 # says so and exits 0, and the tests that need the validator skip.
 set -u
@@ -21,8 +24,21 @@ wanted=$(node -p "const d = require('$dir/package.json').dependencies;
 installed=$(node -p "const d = require('$dir/package.json').dependencies;
     Object.keys(d).map(k => { try { return k + '@' + require('$dir/node_modules/' + k +
         '/package.json').version } catch (e) { return '' } }).join(' ')" 2>/dev/null)
+# The three.js bundle the report's hypothesis browser inlines: remade when
+# missing or older than its entry, the bundler or the installed packages.
+bundle() {
+    local out="$dir/node_modules/.coniectura/three-browser.js"
+    if [ -f "$out" ] && [ "$out" -nt "$root/reports/browser_assets/three-entry.js" ] &&
+        [ "$out" -nt "$dir/three-bundle.mjs" ] && [ "$out" -nt "$dir/package-lock.json" ]; then
+        return 0
+    fi
+    node "$dir/three-bundle.mjs" ||
+        echo "node-tools: bundling three.js failed; reports will go without the hypothesis browser"
+}
+
 if [ -n "$installed" ] && [ "$installed" = "$wanted" ]; then
     echo "node-tools: $installed already installed"
+    bundle
     exit 0
 fi
 
@@ -38,4 +54,5 @@ if ! "${cmd[@]}" --no-audit --no-fund --loglevel=error; then
         "glTF validator and browser tests will be skipped"
     exit 0
 fi
+bundle
 echo "node-tools: done"
