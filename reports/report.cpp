@@ -1,6 +1,7 @@
 #include "reports/report.h"
 
 #include "core/base/file_util.h"
+#include "reports/browser_section.h"
 #include "reports/html.h"
 #include "reports/report_internal.h"
 #include "sampler/stats/intervals.h"
@@ -171,6 +172,7 @@ std::string RenderReport(const ReportInput &in) {
         toc.push_back({"contact-sheet", "Floor plans"});
     if (!in.images.frequencyMaps.empty()) toc.push_back({"maps", "Frequency maps"});
     if (!in.images.hypotheses.empty()) toc.push_back({"hypotheses", "Hypotheses"});
+    if (detail::HasBrowser(in)) toc.push_back({"browser", "Hypothesis browser"});
     toc.push_back({"evidence", "Evidence"});
     toc.push_back({"elements", "Elements"});
     toc.push_back({"labels", "Labels"});
@@ -200,6 +202,7 @@ std::string RenderReport(const ReportInput &in) {
     html += "<main>\n";
     html += ProvenanceSection(in);
     html += ImagesSections(in);
+    html += detail::BrowserSection(in, cites);
     html += EvidenceSection(in);
     html += detail::ElementsSection(in, cites);
     html += detail::LabelsSection(in, cites);

@@ -18,11 +18,13 @@
 // study text is escaped.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "reports/browser.h"
 #include "reports/study_tables.h"
 #include "sampler/table_rows.h"
 
@@ -98,6 +100,8 @@ struct ReportInput {
     std::vector<Citation> citations;
     std::optional<Comparison> comparison;
     std::vector<OutputFile> files;
+    // The hypotheses of the interactive browser (reports/browser.h); none: no browser.
+    std::shared_ptr<const HypothesisBrowserData> browser;
     // The element table shows the uncertain elements first, then certain ones,
     // up to this many rows (elements.csv has them all; the report says so).
     size_t maxElementRows = 5000;

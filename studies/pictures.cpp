@@ -30,6 +30,7 @@
 #include "sampler/stats/intervals.h"
 #include "sampler/tables.h"
 #include "sampler/typicality.h"
+#include "studies/browser_data.h"
 
 namespace coniectura::studies {
 
@@ -576,6 +577,13 @@ std::string MakePictures(const Prepared &p, const sampler::Aggregate &aggregate,
     std::string err = SurveyHypotheses(p, aggregate, accepted, survey);
     if (err.empty()) err = WriteExports(p, accepted, survey, dir, out);
     if (!err.empty()) return err;
+    if (st.thumbnails > 0 && !accepted.empty()) {
+        BrowserPicks picks{survey.sheet.size(),
+                           {{survey.most, "most typical"},
+                            {survey.least, "least typical"},
+                            {survey.modal, "modal"}}};
+        out.browser = MakeBrowserData(p, aggregate, accepted, picks);
+    }
     std::vector<size_t> order = SheetOrder(survey.sheet, st.sort);
     std::string sheetOf = std::to_string(survey.sheet.size()) + " of " +
                           std::to_string(accepted.size()) + " hypotheses" +

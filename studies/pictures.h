@@ -6,10 +6,12 @@
 // the chosen hypotheses as glb/obj (with their plans as SVG). The only file
 // that joins the rules' derivations to the render layer.
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "reports/browser.h"
 #include "sampler/aggregate.h"
 #include "studies/prepared.h"
 
@@ -25,6 +27,9 @@ struct Pictures {
     std::string frequencyModel;
     std::vector<std::pair<std::string, std::string>> exports;  // (what, file)
     double renderSeconds = 0;
+    // The report's hypothesis browser (studies/browser_data.h): the contact
+    // sheet's hypotheses and the most and least typical and modal ones.
+    std::shared_ptr<const reports::HypothesisBrowserData> browser;
 };
 
 // Finds an attr named "name" (of the first initial shape) or "shape.name".

@@ -65,6 +65,7 @@ std::string WriteStudyReport(const Prepared &p, const std::string &dir, const Pi
                   "The first hypothesis coloured by how often each element has its form (its "
                   "presence and its variant)"));
     }
+    in.browser = pictures.browser;
     CollectCitations(p.program, in.citations);
     if (!comparison.empty()) {
         reports::Comparison c;
