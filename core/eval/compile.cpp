@@ -1,6 +1,7 @@
 #include "core/eval/compile.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -197,11 +198,32 @@ void Compiler::CompileBodies(int32_t u) {
     }
 }
 
-// What a file cites: @Source annotations, the comments on each declaration,
-// and the comments on stochastic alternatives ("60%: 1.5 // from …").
+// What a file cites: @Source annotations, the comments of a declaration that
+// begin with "Source:" or "Sources:" (the marker dropped), and the comments
+// on stochastic alternatives ("60%: 1.5 // from …"). Other comments describe
+// the rules, not the evidence. A text cited twice for one subject (an
+// @Source repeated in a comment on its line) is cited once.
 void Compiler::CollectCitations(const Unit &unit, bool rules) {
-    auto add = [this](const std::string &subject, std::string text, const FileLoc &loc) {
+    std::set<std::pair<std::string, std::string>> seen;
+    auto add = [&](const std::string &subject, std::string text, const FileLoc &loc) {
+        if (text.empty() || !seen.insert({subject, text}).second) return;
         program_.citations.push_back({subject, std::move(text), loc});
+    };
+    // The text after a "Source:" marker, or "" when the comment has none.
+    auto sourceComment = [](const std::string &comment) -> std::string {
+        size_t start = comment.find_first_not_of(" \t");
+        std::string c = start == std::string::npos ? "" : comment.substr(start);
+        for (const char *marker : {"sources:", "source:"}) {
+            size_t n = std::char_traits<char>::length(marker);
+            if (c.size() < n) continue;
+            bool match = true;
+            for (size_t i = 0; i < n && match; ++i)
+                match = std::tolower(static_cast<unsigned char>(c[i])) == marker[i];
+            if (!match) continue;
+            size_t b = c.find_first_not_of(" \t", n);
+            return b == std::string::npos ? "" : c.substr(b);
+        }
+        return "";
     };
     auto branches = [&](const std::string &owner, const auto &alternatives) {
         for (const auto &b : alternatives) {
@@ -219,8 +241,8 @@ void Compiler::CollectCitations(const Unit &unit, bool rules) {
                 add(subject, a.args[0].value->text, a.loc);
             }
         }
-        for (const std::string &c : d.leadingComments) add(subject, c, d.loc);
-        if (!d.trailingComment.empty()) add(subject, d.trailingComment, d.loc);
+        for (const std::string &c : d.leadingComments) add(subject, sourceComment(c), d.loc);
+        add(subject, sourceComment(d.trailingComment), d.loc);
         if (const Expr *e = d.value.get(); e && e->kind == Expr::Kind::Stochastic) {
             branches(subject, e->stochastic);
             if (!e->elseComment.empty()) add(subject, "else: " + e->elseComment, e->loc);

@@ -135,8 +135,10 @@ TEST(SampleCondition, OnlySampleNamesAndDeterministicFunctions) {
     EXPECT_EQ(s.program.sites.size(), sites);
 }
 
-// The report's sources: every file's @Source annotations and comments, the
-// main file's first, imports included (rules by their name, attrs qualified).
+// The report's sources: every file's @Source annotations, "Source:" comments
+// and comments on stochastic alternatives, the main file's first, imports
+// included (rules by their name, attrs qualified), each once per subject.
+// Other comments are not sources.
 TEST(Citations, ComeFromTheMainFileAndItsImports) {
     namespace fs = std::filesystem;
     fs::path dir = fs::temp_directory_path() / ("coniectura_citations_" + std::to_string(getpid()));
@@ -144,6 +146,7 @@ TEST(Citations, ComeFromTheMainFileAndItsImports) {
     std::ofstream(dir / "lib.cga") << "@Source(\"Vitruvius VI.3\")\n"
                                       "attr ratio = 1.5\n"
                                       "// the hall\n"
+                                      "// Source: plan of 1936\n"
                                       "Hall -->\n"
                                       "    70%: A. // most often\n"
                                       "    else: B.\n";
@@ -153,6 +156,9 @@ TEST(Citations, ComeFromTheMainFileAndItsImports) {
                                        "attr w =\n"
                                        "    50%: 1 // trench 4\n"
                                        "    else: 2\n"
+                                       "@Source(\"fixed\")\n"
+                                       "attr h = 3 // Source: fixed\n"
+                                       "// the lot\n"
                                        "Lot --> vit.Hall\n";
     base::DiagnosticSink sink;
     std::optional<Program> p = LoadProgram((dir / "main.cga").string(), sink);
@@ -164,9 +170,13 @@ TEST(Citations, ComeFromTheMainFileAndItsImports) {
     }
     // The file imported twice: its attr under each alias, its rule once.
     std::vector<std::string> want = {
-        "w | survey 2019 | main.cga:3:1",           "w | 50%: trench 4 | main.cga:5:5",
-        "vit.ratio | Vitruvius VI.3 | lib.cga:1:1", "Hall | the hall | lib.cga:4:1",
-        "Hall | 70%: most often | lib.cga:5:5",     "again.ratio | Vitruvius VI.3 | lib.cga:1:1",
+        "w | survey 2019 | main.cga:3:1",
+        "w | 50%: trench 4 | main.cga:5:5",
+        "h | fixed | main.cga:7:1",
+        "vit.ratio | Vitruvius VI.3 | lib.cga:1:1",
+        "Hall | plan of 1936 | lib.cga:5:1",
+        "Hall | 70%: most often | lib.cga:6:5",
+        "again.ratio | Vitruvius VI.3 | lib.cga:1:1",
     };
     EXPECT_EQ(got, want);
     fs::remove_all(dir);
