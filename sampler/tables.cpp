@@ -376,7 +376,13 @@ void AddAttrRows(const eval::Program &program, const Aggregate &a, const StudyIn
         for (const auto &[value, count] : st.counts) declared.emplace_back(value, 1.0);
     }
     std::map<std::string, double> dp(declared.begin(), declared.end());
-    for (const auto &[value, count] : st.counts) {
+    // Declared values no accepted sample took (evidence can rule them out)
+    // stay in the table with a count of 0.
+    std::map<std::string, int64_t> counts = st.counts;
+    for (const auto &[value, p] : dp) {
+        if (p > 0) counts.emplace(value, 0);
+    }
+    for (const auto &[value, count] : counts) {
         AttrRow r = head;
         auto it = dp.find(value);
         r.value = value;
