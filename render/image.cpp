@@ -99,6 +99,45 @@ std::string WriteJpeg(const std::string &path, const Image8 &image, int quality)
     return WriteBytes(path, bytes);
 }
 
+std::string EncodeJpeg(const Image8 &image, std::vector<uint8_t> &out, int quality) {
+    std::string err;
+    const codec::Api *api = codec::Load(&err);
+    if (!api) return "cannot encode a JPEG: " + err;
+    return api->encodeJpeg(image, quality, "image.jpg", out);
+}
+
+Image8 Downscaled(const Image8 &image, int maxWidth, int maxHeight) {
+    double scale = std::min({1.0, double(maxWidth) / std::max(image.width, 1),
+                             double(maxHeight) / std::max(image.height, 1)});
+    if (scale >= 1.0) return image;
+    int w = std::max(1, int(std::lround(image.width * scale)));
+    int h = std::max(1, int(std::lround(image.height * scale)));
+    Image8 out(w, h, image.channels);
+    const double sx = double(image.width) / w, sy = double(image.height) / h;
+    const int c = std::min(image.channels, 4);
+    for (int y = 0; y < h; ++y) {
+        double y0 = y * sy, y1 = (y + 1) * sy;
+        for (int x = 0; x < w; ++x) {
+            double x0 = x * sx, x1 = (x + 1) * sx;
+            double sum[4] = {0, 0, 0, 0};
+            double area = 0;
+            for (int j = int(y0); j < std::min(image.height, int(std::ceil(y1))); ++j) {
+                double wy = std::min(y1, j + 1.0) - std::max(y0, double(j));
+                for (int i = int(x0); i < std::min(image.width, int(std::ceil(x1))); ++i) {
+                    double wgt = wy * (std::min(x1, i + 1.0) - std::max(x0, double(i)));
+                    const uint8_t *p = image.At(i, j);
+                    for (int k = 0; k < c; ++k) sum[k] += wgt * p[k];
+                    area += wgt;
+                }
+            }
+            uint8_t *o = out.At(x, y);
+            for (int k = 0; k < c; ++k)
+                o[k] = static_cast<uint8_t>(std::clamp(std::lround(sum[k] / area), 0L, 255L));
+        }
+    }
+    return out;
+}
+
 std::string WriteExr(const std::string &path, const FloatImage &image, const ExrOptions &options) {
     int nc = static_cast<int>(image.channels.size());
     if (nc == 0 || image.data.size() != size_t(image.width) * image.height * nc) {

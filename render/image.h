@@ -72,6 +72,14 @@ struct PngOptions {
 [[nodiscard]] std::string WritePng(const std::string &path, const Image8 &image,
                                    const PngOptions &options = {});
 [[nodiscard]] std::string WriteJpeg(const std::string &path, const Image8 &image, int quality = 90);
+// JPEG bytes of an RGB image (the report's embedded previews); quality 1–100.
+[[nodiscard]] std::string EncodeJpeg(const Image8 &image, std::vector<uint8_t> &out,
+                                     int quality = 90);
+
+// The image scaled down to at most `maxWidth` × `maxHeight` pixels, keeping
+// its aspect ratio; each output pixel averages the source pixels it covers
+// (area filter, in sRGB values). Images within the bounds are returned as they are.
+Image8 Downscaled(const Image8 &image, int maxWidth, int maxHeight);
 
 struct ExrOptions {
     std::string compression = "zip";  // any OpenEXR compression OIIO knows: none, zip, piz, …

@@ -106,6 +106,11 @@ std::string ImagesSections(const ReportInput &in) {
                      "each plan is scaled to fit its tile.</p>" +
                          detail::Figure(*im.planSheet, in, "plan-sheet"));
     }
+    if (!im.moreSheets.empty()) {
+        std::string f = "<p class=\"note\">The same hypotheses from further views.</p>";
+        for (const ReportImage &m : im.moreSheets) f += detail::Figure(m, in, "contact-sheet view");
+        s += Section("views", "Other views", f);
+    }
     if (!im.frequencyMaps.empty()) {
         std::string f =
             "<p class=\"note\">Per-pixel frequency over the hypotheses; each map's "
@@ -164,14 +169,17 @@ std::string RenderReport(const ReportInput &in) {
     const std::string title = in.title.empty() ? "Coniectura study" : in.title;
     CitationIndex cites(in.citations);
 
-    std::vector<TocEntry> toc = {{"provenance", "Provenance"}};
+    std::vector<TocEntry> toc = {{"summary", "Results in brief"}, {"provenance", "Provenance"}};
     if (in.images.contactSheet)
         toc.push_back({"contact-sheet", "Contact sheet"});
     else if (in.images.planSheet)
         toc.push_back({"contact-sheet", "Floor plans"});
+    if (!in.images.moreSheets.empty()) toc.push_back({"views", "Other views"});
     if (!in.images.frequencyMaps.empty()) toc.push_back({"maps", "Frequency maps"});
     if (!in.images.hypotheses.empty()) toc.push_back({"hypotheses", "Hypotheses"});
     toc.push_back({"evidence", "Evidence"});
+    if (!in.tables.summary.evidence.empty())
+        toc.push_back({"prior-posterior", "Prior and posterior"});
     toc.push_back({"elements", "Elements"});
     toc.push_back({"labels", "Labels"});
     toc.push_back({"choices", "Choice sites"});
@@ -198,9 +206,11 @@ std::string RenderReport(const ReportInput &in) {
     html += Header(in, title);
     html += Toc(toc);
     html += "<main>\n";
+    html += detail::SummarySection(in);
     html += ProvenanceSection(in);
     html += ImagesSections(in);
     html += EvidenceSection(in);
+    html += detail::PriorPosteriorSection(in);
     html += detail::ElementsSection(in, cites);
     html += detail::LabelsSection(in, cites);
     html += detail::ChoicesSection(in, cites);
@@ -209,7 +219,7 @@ std::string RenderReport(const ReportInput &in) {
     html += detail::GofSection(in);
     html += detail::ComparisonSection(in);
     html += detail::FailuresSection(in);
-    html += detail::SourcesSection(in);
+    html += detail::SourcesSection(in, cites);
     html += FilesSection(in);
     html += "</main>\n<footer>Made by coniectura " + Escape(in.tables.summary.version) +
             " from the tables in <code>" + Escape(in.tables.dir) +

@@ -28,11 +28,22 @@
 
 namespace coniectura::reports {
 
+// A smaller copy of an image for embedding, encoded by the caller (the
+// report layer decodes and draws nothing).
+struct ImagePreview {
+    std::string bytes;  // the encoded file
+    std::string mime;   // "image/jpeg", "image/webp", "image/png"
+    int width = 0, height = 0;
+};
+
 // An image file made by the render layer (PNG, JPEG, WebP, GIF or SVG).
 struct ReportImage {
     std::string path;     // where the file is now (read when embedding)
     std::string caption;  // shown under the image; may be empty
     std::string alt;      // text alternative; the caption when empty
+    // Embedded instead of the file when the mode is Embed; the figure then
+    // links the full-size file beside the report.
+    std::optional<ImagePreview> preview = std::nullopt;
 };
 
 // The images of a study, all optional. Frequency maps carry their legends
@@ -42,13 +53,18 @@ struct ReportImages {
     // The floor plans of the contact sheet's hypotheses, tile for tile in the
     // same order; shown beside it (or alone when there is no contact sheet).
     std::optional<ReportImage> planSheet;
+    // The contact sheets of further views (front, top, …), each shown at the
+    // page's full width like the first.
+    std::vector<ReportImage> moreSheets;
     std::vector<ReportImage> frequencyMaps;  // per label, variability, entropy, …
     std::vector<ReportImage> hypotheses;     // chosen thumbnails (modal, most/least typical, …)
 };
 
 enum class ImageMode {
-    Embed,  // base64 data URIs: report.html alone is the whole report
-    Link,   // relative links: the images must stay beside report.html
+    // base64 data URIs (of the previews when given): report.html alone is the
+    // whole report; images with a preview link their full-size file.
+    Embed,
+    Link,  // relative links: the images must stay beside report.html
 };
 
 // A source for an element, label, rule or attr: an @Source annotation or a
@@ -104,6 +120,22 @@ struct ReportInput {
     size_t maxFailureRows = 200;  // failed samples listed one by one
     double alpha = 0.05;          // flags corrected p-values below it
 };
+
+// One sentence of the results summary at the top of the report, made from
+// the numbers of the tables, and the id of the section it comes from.
+struct SummarySentence {
+    std::string text;
+    std::string anchor;  // "elements", "labels", "attrs", "evidence", "prior-posterior", …
+};
+
+// The summary answering the study's question, in this order: what is certain
+// (elements, labels, attrs with one value), what varies most (elements by the
+// entropy of their forms, grouped by label; the discrete attr of highest
+// entropy), what the evidence changed (acceptance; the discrete attrs whose
+// observed distribution moved at least 2 percentage points, in total
+// variation distance, from the declared one), and which tests fail
+// (goodness of fit, failed samples, the comparison).
+std::vector<SummarySentence> SummarizeResults(const ReportInput &input);
 
 // The whole report.html. Never fails: a missing image file becomes a visible
 // "not available" note in its place.

@@ -53,10 +53,14 @@ table { border-collapse: collapse; width: 100%; font-size: .88rem; margin: .4rem
 caption { text-align: left; color: var(--muted); font-size: .88rem; padding: .2rem 0 .5rem; }
 th, td { padding: .3rem .55rem; border-bottom: 1px solid var(--rule); text-align: left;
          vertical-align: top; }
-thead th { background: var(--band); position: sticky; top: 0; z-index: 1; white-space: nowrap; }
+thead th { background: var(--band); position: sticky; top: 0; z-index: 1; }
 td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+thead th.num, td.num.wrap { white-space: normal; }
+td.num .badge { display: table; margin: .15rem 0 0 auto; }
+/* Keys wrap after '/' and ':' (<wbr>), a name only when it cannot fit alone. */
 td.key { font-family: ui-monospace, "DejaVu Sans Mono", Menlo, Consolas, monospace;
-         font-size: .82rem; overflow-wrap: anywhere; }
+         font-size: .82rem; overflow-wrap: break-word; word-break: normal; min-width: 11rem; }
+td.key code { overflow-wrap: normal; }
 tbody tr:nth-child(even) { background: #fafbfc; }
 tr.flag td { background: #fff4e5; }
 th button { font: inherit; font-weight: 600; color: inherit; background: none; border: 0;
@@ -103,11 +107,39 @@ svg.plot .grid { stroke: var(--rule); stroke-width: 1; }
 svg.plot .baseline { stroke: var(--muted); stroke-width: 1; }
 svg.plot text { fill: var(--ink); }
 svg.plot .axis text, svg.plot .legend text, svg.plot text.legend { fill: var(--muted); }
+ul.summary { margin: .4rem 0 0; padding-left: 1.2rem; max-width: 62rem; }
+ul.summary li { margin: .35rem 0; }
+ul.summary a.see { font-size: .85rem; white-space: nowrap; }
+ul.summary a.see::before { content: "\2192\00a0"; }
+figcaption a.full-size { white-space: nowrap; }
+figcaption a.full-size::before { content: "\2014\00a0"; color: var(--muted); }
+a.full { display: block; }
+figure.contact-sheet img, figure.plan-sheet img { width: 100%; }
+svg.plot .prior { fill: #fff; stroke: var(--declared); stroke-width: 2; }
+svg.plot .posterior { fill: var(--bar); }
+svg.plot .shift { stroke: var(--muted); stroke-width: 1.5; stroke-dasharray: 3 2; fill: none; }
+/* Narrow screens: tighter cells, no frequency bars (the values stay). */
+@media (max-width: 900px) {
+  .page { padding: 1rem .6rem 2rem; }
+  table { font-size: .8rem; }
+  th, td { padding: .25rem .35rem; }
+  td.key { font-size: .76rem; min-width: 8rem; }
+  .meter { display: none; }
+  .controls input[type="search"] { min-width: 12rem; }
+  .attrs { grid-template-columns: 1fr; }
+}
 footer { margin-top: 3rem; border-top: 1px solid var(--rule); padding-top: .6rem; font-size: .85rem;
          color: var(--muted); }
 @media print {
-  @page { margin: 14mm; }
+  @page { size: A4; margin: 14mm; }
   html { font-size: 10pt; }
+  table { font-size: 8pt; }
+  th, td { padding: 2pt 4pt; }
+  td.key { min-width: 0; }
+  .meter { display: none; }
+  ul.summary a.see::before { content: "\2192\00a0"; }
+  figure.contact-sheet, figure.plan-sheet { break-inside: auto; }
+  .attrs { grid-template-columns: 1fr 1fr; }
   .page { max-width: none; padding: 0; }
   nav.toc, .controls, th button::after { display: none !important; }
   a { color: inherit; text-decoration: none; }

@@ -43,35 +43,54 @@ std::pair<uint32_t, uint32_t> PngSize(const std::string &bytes) {
     return {be32(16), be32(20)};
 }
 
+// The file's path relative to the report's folder, as a URL path.
+std::string RelativeUrl(const std::string &path, const ReportInput &input) {
+    std::error_code ec;
+    fs::path file = fs::absolute(path, ec);
+    fs::path dir = fs::absolute(input.reportDir.empty() ? "." : input.reportDir, ec);
+    fs::path rel = file.lexically_normal().lexically_relative(dir.lexically_normal());
+    return UrlPath((rel.empty() ? file : rel).generic_string());
+}
+
 }  // namespace
 
 std::string Figure(const ReportImage &image, const ReportInput &input, const std::string &cls) {
     std::string alt = image.alt.empty() ? image.caption : image.alt;
-    std::string caption =
-        image.caption.empty() ? "" : "<figcaption>" + Escape(image.caption) + "</figcaption>";
+    std::string caption = Escape(image.caption);
+    const bool embed = input.imageMode == ImageMode::Embed;
+    const bool preview = embed && image.preview && !image.preview->bytes.empty();
     std::string mime = MimeType(image.path);
-    std::optional<std::string> bytes = base::ReadFile(image.path);
-    if (!bytes || mime.empty()) {
+    std::optional<std::string> bytes;
+    if (!preview) bytes = base::ReadFile(image.path);
+    if (!preview && (!bytes || mime.empty())) {
         return "<figure class=\"" + Escape(cls) + "\"><p class=\"missing\" role=\"note\">" +
                (mime.empty() ? "Not an image format the report shows: " : "Image not available: ") +
-               "<code>" + Escape(image.path) + "</code></p>" + caption + "</figure>";
+               "<code>" + Escape(image.path) + "</code></p>" +
+               (caption.empty() ? "" : "<figcaption>" + caption + "</figcaption>") + "</figure>";
     }
-    std::string src;
-    if (input.imageMode == ImageMode::Embed) {
-        src = "data:" + mime + ";base64," + Base64(*bytes);
+    std::string src, size, img;
+    if (preview) {
+        const ImagePreview &p = *image.preview;
+        src = "data:" + p.mime + ";base64," + Base64(p.bytes);
+        if (p.width > 0 && p.height > 0)
+            size = " width=\"" + std::to_string(p.width) + "\" height=\"" +
+                   std::to_string(p.height) + "\"";
     } else {
-        std::error_code ec;
-        fs::path file = fs::absolute(image.path, ec);
-        fs::path dir = fs::absolute(input.reportDir.empty() ? "." : input.reportDir, ec);
-        fs::path rel = file.lexically_normal().lexically_relative(dir.lexically_normal());
-        src = UrlPath((rel.empty() ? file : rel).generic_string());
+        src = embed ? "data:" + mime + ";base64," + Base64(*bytes) : RelativeUrl(image.path, input);
+        auto [w, h] = PngSize(*bytes);
+        if (w > 0 && h > 0)
+            size = " width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) + "\"";
     }
-    auto [w, h] = PngSize(*bytes);
-    std::string size =
-        w > 0 && h > 0 ? " width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) + "\""
-                       : "";
-    return "<figure class=\"" + Escape(cls) + "\"><img src=\"" + Escape(src) + "\" alt=\"" +
-           Escape(alt) + "\"" + size + " decoding=\"async\">" + caption + "</figure>";
+    img = "<img src=\"" + Escape(src) + "\" alt=\"" + Escape(alt) + "\"" + size + ">";
+    if (preview) {
+        // The embedded copy is smaller: the picture opens the full-size file.
+        std::string href = Escape(RelativeUrl(image.path, input));
+        img = "<a class=\"full\" href=\"" + href + "\">" + img + "</a>";
+        caption += std::string(caption.empty() ? "" : " ") + "<a class=\"full-size\" href=\"" +
+                   href + "\">full size</a>";
+    }
+    return "<figure class=\"" + Escape(cls) + "\">" + img +
+           (caption.empty() ? "" : "<figcaption>" + caption + "</figcaption>") + "</figure>";
 }
 
 }  // namespace coniectura::reports::detail

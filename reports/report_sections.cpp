@@ -50,6 +50,24 @@ std::string PTd(double p) {
     return NumTd(p, PCell(p));
 }
 
+// A corrected p-value, with a "differs" badge when it is below α.
+std::string FlaggedPTd(double p, bool flag) {
+    if (!flag) return PTd(p);
+    return "<td class=\"num\" data-v=\"" + Escape(Number(p, 17)) + "\">" + Escape(PCell(p)) +
+           " <span class=\"badge flag\">differs</span></td>";
+}
+
+// A key or location with a break opportunity after each '/', so a narrow
+// column wraps it between its parts, never inside a name.
+std::string KeyHtml(const std::string &key) {
+    std::string out;
+    for (char c : key) {
+        out += Escape(std::string_view(&c, 1));
+        if (c == '/') out += "<wbr>";
+    }
+    return out;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -78,7 +96,14 @@ std::string Meter(double frequency) {
 }
 
 CitationIndex::CitationIndex(const std::vector<Citation> &citations) : citations_(citations) {
-    for (size_t i = 0; i < citations.size(); ++i) bySubject_[citations[i].subject].push_back(i);
+    std::map<std::string, size_t> byText;
+    for (size_t i = 0; i < citations.size(); ++i) {
+        bySubject_[citations[i].subject].push_back(i);
+        auto [it, fresh] = byText.emplace(citations[i].text, sources_.size() + 1);
+        if (fresh) sources_.emplace_back();
+        sources_[it->second - 1].push_back(i);
+        number_.push_back(it->second);
+    }
 }
 
 std::vector<size_t> CitationIndex::For(const std::vector<std::string> &subjects) const {
@@ -108,11 +133,14 @@ std::vector<size_t> CitationIndex::ForElement(const std::string &key,
 
 std::string CitationIndex::Marks(const std::vector<size_t> &ids) const {
     std::string s;
+    std::set<size_t> done;
     for (size_t i : ids) {
+        if (!done.insert(number_[i]).second) continue;
         const Citation &c = citations_[i];
+        std::string k = std::to_string(number_[i]);
         std::string title = c.text + (c.location.empty() ? "" : " (" + c.location + ")");
-        s += "<a class=\"cite\" href=\"#src-" + std::to_string(i + 1) + "\" title=\"" +
-             Escape(title) + "\">[" + std::to_string(i + 1) + "]</a>";
+        s += "<a class=\"cite\" href=\"#src-" + k + "\" title=\"" + Escape(title) + "\">[" + k +
+             "]</a>";
     }
     return s;
 }
@@ -120,13 +148,15 @@ std::string CitationIndex::Marks(const std::vector<size_t> &ids) const {
 std::string CitationIndex::Inline(const std::vector<size_t> &ids) const {
     if (ids.empty()) return "";
     std::string s = "<ul class=\"sources\" aria-label=\"sources\">";
+    std::set<size_t> done;
     for (size_t i : ids) {
+        if (!done.insert(number_[i]).second) continue;
         const Citation &c = citations_[i];
+        std::string k = std::to_string(number_[i]);
         s +=
             "<li>" + Escape(c.text) +
             (c.location.empty() ? "" : " <span class=\"loc\">(" + Escape(c.location) + ")</span>") +
-            " <a class=\"cite\" href=\"#src-" + std::to_string(i + 1) + "\">[" +
-            std::to_string(i + 1) + "]</a></li>";
+            " <a class=\"cite\" href=\"#src-" + k + "\">[" + k + "]</a></li>";
     }
     return s + "</ul>";
 }
@@ -172,8 +202,8 @@ std::string ElementsSection(const ReportInput &in, const CitationIndex &cites) {
     }
     if (elements.empty()) return Section("elements", "Elements", body + "<p>No elements.</p>");
     body += Controls("elements-table", "key or label",
-                     "<label><input type=\"checkbox\" data-hide=\"certain\" checked> show certain "
-                     "elements</label>");
+                     "<label><input type=\"checkbox\" data-hide=\"certain\"> show the " +
+                         std::to_string(elements.size() - uncertain) + " certain elements</label>");
     body +=
         "<div class=\"table-wrap\"><table id=\"elements-table\" class=\"sortable\"><caption>"
         "Elements: presence frequency among " +
@@ -186,7 +216,7 @@ std::string ElementsSection(const ReportInput &in, const CitationIndex &cites) {
     for (size_t i = 0; i < shown; ++i) {
         const ElementRow &e = *rows[i];
         body += std::string("<tr class=\"") + (e.certain ? "certain" : "uncertain") +
-                "\"><td class=\"key\">" + Escape(e.key) + "</td><td>" + Escape(e.label) +
+                "\"><td class=\"key\">" + KeyHtml(e.key) + "</td><td>" + Escape(e.label) +
                 "</td><td class=\"num\" data-v=\"" + Number(e.frequency, 17) + "\">" +
                 Meter(e.frequency) + "</td>" + CiTd(e.wilsonLo, e.wilsonHi) +
                 Count(e.samples, e.n) + "<td class=\"num\">" + std::to_string(e.variants) +
@@ -253,14 +283,15 @@ std::string ChoicesSection(const ReportInput &in, const CitationIndex &cites) {
     for (const ChoiceRow &c : choices) {
         std::string loc = c.file + ":" + std::to_string(c.line) + ":" + std::to_string(c.col);
         body +=
-            "<tr><td class=\"key\">" + Escape(loc) + "</td><td>" + Escape(c.owner) + "</td><td>" +
+            "<tr><td class=\"key\">" + KeyHtml(loc) + "</td><td>" + Escape(c.owner) + "</td><td>" +
             Escape(sampler::ToString(c.kind)) + "</td><td>" + Escape(c.label) + "</td>" +
             NumTd(c.declaredP, std::isnan(c.declaredP) ? "–" : Proportion(c.declaredP)) +
             // A block no hypothesis reached has no observed frequency to show.
-            (c.visits == 0 ? std::string("<td class=\"num\" data-v=\"-1\">n/a (not visited)</td>"
-                                         "<td class=\"num\" data-v=\"-1\">–</td>")
-                           : "<td class=\"num\" data-v=\"" + Number(c.frequency, 17) + "\">" +
-                                 Meter(c.frequency) + "</td>" + CiTd(c.wilsonLo, c.wilsonHi)) +
+            (c.visits == 0
+                 ? std::string("<td class=\"num wrap\" data-v=\"-1\">n/a (not visited)</td>"
+                               "<td class=\"num\" data-v=\"-1\">–</td>")
+                 : "<td class=\"num\" data-v=\"" + Number(c.frequency, 17) + "\">" +
+                       Meter(c.frequency) + "</td>" + CiTd(c.wilsonLo, c.wilsonHi)) +
             Count(c.count, c.visits) + "<td>" + cites.Marks(cites.For({c.owner})) + "</td></tr>\n";
     }
     body += "</tbody></table></div>";
@@ -300,14 +331,17 @@ std::string AttrsSection(const ReportInput &in, const CitationIndex &cites) {
         std::string display = severalShapes ? first.shape + "." + first.attr : first.attr;
         std::string id = "attr-plot-" + std::to_string(++plot);
         std::vector<size_t> ids = cites.For({first.attr, first.shape + "." + first.attr});
-        bool certain = !first.continuous && rows.size() == 1 && first.count == first.n;
+        // One value in every hypothesis (declared values never seen have rows of 0).
+        bool certain = !first.continuous && first.n > 0 &&
+                       std::any_of(rows.begin(), rows.end(),
+                                   [](const AttrRow *r) { return r->count == r->n; });
         body += "<article class=\"attr\" aria-labelledby=\"" + id + "-h\"><h3 id=\"" + id +
                 "-h\"><code>" + Escape(display) + "</code> " +
                 (first.continuous ? "<span class=\"badge uncertain\">continuous</span>"
                  : certain        ? "<span class=\"badge certain\">certain</span>"
                                   : "<span class=\"badge uncertain\">discrete</span>") +
                 "</h3>";
-        if (!certain) body += cites.Inline(ids);
+        body += cites.Inline(ids);
         if (first.continuous) {
             std::vector<double> values = t.samples.AcceptedValues(display);
             if (values.empty() && severalShapes) values = t.samples.AcceptedValues(first.attr);
@@ -415,7 +449,9 @@ std::string GofSection(const ReportInput &in) {
         Proportion(in.alpha, 2) + " are flagged. Study seed " + std::to_string(t.summary.seed) +
         ", N = " + std::to_string(t.summary.accepted) +
         " accepted hypotheses. Evidence and failed samples condition the sample, so a site "
-        "below a conditioned choice may rightly differ from its declared probabilities.</p>";
+        "below a conditioned choice may rightly differ from its declared probabilities. "
+        "The APA-style report of each test is its row's tooltip and the <code>text</code> "
+        "column of <code>gof.csv</code>.</p>";
     if (t.gof.empty()) {
         return Section("gof", "Goodness of fit",
                        body + "<p>No testable choice sites or attrs.</p>");
@@ -426,16 +462,18 @@ std::string GofSection(const ReportInput &in) {
         std::to_string(m) + ")</caption><thead><tr>" + SortTh("Subject", "text") +
         SortTh("Kind", "text") + SortTh("Test", "text") + SortTh("Statistic", "num") +
         SortTh("df", "num") + SortTh("N", "num") + SortTh("p", "num") + SortTh("p (Holm)", "num") +
-        SortTh("p (BH)", "num") + "<th scope=\"col\">Report</th></tr></thead><tbody>";
+        SortTh("p (BH)", "num") + "</tr></thead><tbody>";
     for (const GofRow &g : t.gof) {
         bool flag = g.pHolm < in.alpha;
-        body += std::string("<tr") + (flag ? " class=\"flag\"" : "") + "><td class=\"key\">" +
-                Escape(g.subject) + "</td><td>" + Escape(sampler::ToString(g.kind)) + "</td><td>" +
-                Escape(g.method) + "</td>" + NumTd(g.statistic, Statistic(g.method, g.statistic)) +
-                NumTd(g.df, Number(g.df)) + NumTd(static_cast<double>(g.n), std::to_string(g.n)) +
-                PTd(g.p) + PTd(g.pHolm) + PTd(g.pBh) + "<td>" +
-                (flag ? "<span class=\"badge flag\">differs</span> " : "") + Escape(g.text) + " (" +
-                Escape(CorrectedText(g.pHolm, g.pBh)) + ")</td></tr>\n";
+        // The APA sentence is the row's tooltip (and gof.csv's text column):
+        // as a column it made every row several lines tall.
+        body += std::string("<tr") + (flag ? " class=\"flag\"" : "") + " title=\"" +
+                Escape(g.text + " (" + CorrectedText(g.pHolm, g.pBh) + ")") +
+                "\"><td class=\"key\">" + KeyHtml(g.subject) + "</td><td>" +
+                Escape(sampler::ToString(g.kind)) + "</td><td>" + Escape(g.method) + "</td>" +
+                NumTd(g.statistic, Statistic(g.method, g.statistic)) + NumTd(g.df, Number(g.df)) +
+                NumTd(static_cast<double>(g.n), std::to_string(g.n)) + PTd(g.p) +
+                FlaggedPTd(g.pHolm, flag) + PTd(g.pBh) + "</tr>\n";
     }
     body += "</tbody></table></div>";
     return Section("gof", "Goodness of fit", body);
@@ -453,7 +491,9 @@ std::string ComparisonSection(const ReportInput &in) {
                        std::to_string(c.rows.size()) +
                        " rows by Holm and Benjamini–Hochberg; rows whose Holm-corrected p is "
                        "below α = " +
-                       Proportion(in.alpha, 2) + " are flagged.</p>";
+                       Proportion(in.alpha, 2) +
+                       " are flagged. The APA-style report of each row is its tooltip and the "
+                       "<code>text</code> column of <code>comparison.csv</code>.</p>";
     if (c.rows.empty())
         return Section("comparison", "Comparison", body + "<p>Nothing to compare.</p>");
     body += Controls("comparison-table", "subject or kind");
@@ -461,25 +501,27 @@ std::string ComparisonSection(const ReportInput &in) {
         "<div class=\"table-wrap\"><table id=\"comparison-table\" class=\"sortable\"><caption>"
         "Comparison of " +
         a + " (A) and " + b + " (B)</caption><thead><tr>" + SortTh("Subject", "text") +
-        SortTh("Kind", "text") + SortTh("Test", "text") + SortTh("Statistic", "num") +
-        SortTh("df", "num") + SortTh("Effect", "num", "Cramér's V, or D for KS") +
-        SortTh("Freq. A", "num") + SortTh("Freq. B", "num") + SortTh("n A", "num") +
-        SortTh("n B", "num") + SortTh("p", "num") + SortTh("p (Holm)", "num") +
-        SortTh("p (BH)", "num") + "<th scope=\"col\">Report</th></tr></thead><tbody>";
+        SortTh("Kind", "text") + SortTh("Test", "text") +
+        SortTh("Statistic (df)", "num", "the test statistic and its degrees of freedom") +
+        SortTh("Effect", "num", "Cramér's V, or D for KS") + SortTh("Freq. A", "num") +
+        SortTh("Freq. B", "num") + SortTh("n A / B", "num", "hypotheses of A / of B") +
+        SortTh("p", "num") + SortTh("p (Holm)", "num") + SortTh("p (BH)", "num") +
+        "</tr></thead><tbody>";
     for (const sampler::ComparisonRow &r : c.rows) {
         bool flag = r.pHolm < in.alpha;
-        body += std::string("<tr") + (flag ? " class=\"flag\"" : "") + "><td class=\"key\">" +
-                Escape(r.subject) + "</td><td>" + Escape(sampler::ToString(r.kind)) + "</td><td>" +
-                Escape(r.test) + "</td>" + NumTd(r.statistic, Statistic(r.test, r.statistic)) +
-                NumTd(r.df, Number(r.df)) + NumTd(r.effect, Proportion(r.effect, 2)) +
-                NumTd(r.frequencyA, Proportion(r.frequencyA)) +
-                NumTd(r.frequencyB, Proportion(r.frequencyB)) +
-                NumTd(static_cast<double>(r.nA), std::to_string(r.nA)) +
-                NumTd(static_cast<double>(r.nB), std::to_string(r.nB)) + PTd(r.p) + PTd(r.pHolm) +
-                PTd(r.pBh) + "<td>" + (flag ? "<span class=\"badge flag\">differs</span> " : "") +
-                Escape(r.text) +
-                (std::isnan(r.p) ? "" : " (" + Escape(CorrectedText(r.pHolm, r.pBh)) + ")") +
-                "</td></tr>\n";
+        std::string stat = Statistic(r.test, r.statistic);
+        if (!std::isnan(r.df)) stat += " (" + Number(r.df) + ")";
+        body +=
+            std::string("<tr") + (flag ? " class=\"flag\"" : "") + " title=\"" +
+            Escape(r.text + (std::isnan(r.p) ? "" : " (" + CorrectedText(r.pHolm, r.pBh) + ")")) +
+            "\"><td class=\"key\">" + KeyHtml(r.subject) + "</td><td>" +
+            Escape(sampler::ToString(r.kind)) + "</td><td>" + Escape(r.test) + "</td>" +
+            NumTd(r.statistic, std::isnan(r.statistic) ? "–" : stat) +
+            NumTd(r.effect, Proportion(r.effect, 2)) +
+            NumTd(r.frequencyA, Proportion(r.frequencyA)) +
+            NumTd(r.frequencyB, Proportion(r.frequencyB)) +
+            NumTd(static_cast<double>(r.nA), std::to_string(r.nA) + " / " + std::to_string(r.nB)) +
+            PTd(r.p) + FlaggedPTd(r.pHolm, flag) + PTd(r.pBh) + "</tr>\n";
     }
     body += "</tbody></table></div>";
     return Section("comparison", "Comparison with " + b, body);
@@ -511,7 +553,7 @@ std::string FailuresSection(const ReportInput &in) {
         "<th scope=\"col\">Location</th><th scope=\"col\">Message</th></tr></thead><tbody>";
     for (const auto &[count, key] : sorted) {
         body += "<tr>" + NumTd(static_cast<double>(count), std::to_string(count)) +
-                "<td class=\"key\">" + Escape(key.first) + "</td><td>" + Escape(key.second) +
+                "<td class=\"key\">" + KeyHtml(key.first) + "</td><td>" + Escape(key.second) +
                 "</td></tr>\n";
     }
     body += "</tbody></table></div>";
@@ -529,27 +571,35 @@ std::string FailuresSection(const ReportInput &in) {
         const FailureRow &f = failures[i];
         body += "<tr>" + NumTd(static_cast<double>(f.index), std::to_string(f.index)) +
                 "<td class=\"num\">" + std::to_string(f.seed) + "</td><td class=\"key\">" +
-                Escape(f.location) + "</td><td>" + Escape(f.message) + "</td></tr>\n";
+                KeyHtml(f.location) + "</td><td>" + Escape(f.message) + "</td></tr>\n";
     }
     body += "</tbody></table></div>";
     return Section("failures", "Failed samples", body);
 }
 
-std::string SourcesSection(const ReportInput &in) {
+std::string SourcesSection(const ReportInput &in, const CitationIndex &cites) {
     std::string body =
-        "<p class=\"note\">The sources the rules cite (<code>@Source</code> annotations and rule "
-        "comments), so that the report documents them (London Charter, principle 4). A source "
-        "is shown beside every uncertain element, label, choice site and attr it concerns.</p>";
+        "<p class=\"note\">The sources the rules cite (<code>@Source</code> annotations, "
+        "comments that begin with <code>Source:</code> and comments on stochastic alternatives, "
+        "in the rule file and the files it imports), each once, with what it documents, so that "
+        "the report documents them (London Charter, principle 4). A source is shown beside every "
+        "element, label, choice site and attr it concerns.</p>";
     if (in.citations.empty()) {
         return Section("sources", "Sources",
                        body + "<p>The rules cite no sources for their uncertain parts.</p>");
     }
     body += "<ol class=\"bibliography\">";
-    for (size_t i = 0; i < in.citations.size(); ++i) {
-        const Citation &c = in.citations[i];
-        body += "<li id=\"src-" + std::to_string(i + 1) + "\">" + Escape(c.text) +
-                " — <span class=\"note\">for <code>" + Escape(c.subject) + "</code>" +
-                (c.location.empty() ? "" : ", " + Escape(c.location)) + "</span></li>\n";
+    for (size_t k = 0; k < cites.Sources().size(); ++k) {
+        const std::vector<size_t> &ids = cites.Sources()[k];
+        std::string uses;
+        for (size_t i : ids) {
+            const Citation &c = in.citations[i];
+            uses += (uses.empty() ? "" : "; ") + std::string("<code>") + Escape(c.subject) +
+                    "</code>" + (c.location.empty() ? "" : ", " + Escape(c.location));
+        }
+        body += "<li id=\"src-" + std::to_string(k + 1) + "\">" +
+                Escape(in.citations[ids[0]].text) + " — <span class=\"note\">for " + uses +
+                "</span></li>\n";
     }
     body += "</ol>";
     return Section("sources", "Sources", body);

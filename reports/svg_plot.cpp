@@ -141,6 +141,73 @@ std::string DiscreteHistogramSvg(const std::string &id, const std::string &title
     return s + "</svg>";
 }
 
+std::string PriorPosteriorSvg(const std::string &id, const std::string &title,
+                              const std::vector<DiscreteBar> &bars, int64_t n) {
+    constexpr double kRow = 20, kLabel = 92, kPad = 14, kAxis = 34;
+    double top = 0;
+    for (const DiscreteBar &b : bars) {
+        top = std::max({top, b.frequency, b.wilsonHi});
+        if (!std::isnan(b.declared)) top = std::max(top, b.declared);
+    }
+    const double xmax = NiceMax(top);
+    const double x0 = kLabel, x1 = kWidth - kPad, h = kTop + kRow * bars.size() + kAxis;
+    auto X = [&](double v) { return x0 + (x1 - x0) * std::clamp(v / xmax, 0.0, 1.0); };
+    std::string desc = "Declared probability (prior) and observed frequency among " +
+                       std::to_string(n) + " hypotheses kept by the evidence (posterior):";
+    for (const DiscreteBar &b : bars) {
+        desc += " " + b.value + " " +
+                (std::isnan(b.declared) ? std::string("undeclared") : Proportion(b.declared)) +
+                " to " + Proportion(b.frequency) + ";";
+    }
+    std::string s =
+        "<svg class=\"plot prior-posterior\" xmlns=\"http://www.w3.org/2000/svg\" "
+        "viewBox=\"0 0 " +
+        F(kWidth) + " " + F(h) + "\" role=\"img\" aria-labelledby=\"" + Escape(id) + "-t " +
+        Escape(id) + "-d\"><title id=\"" + Escape(id) + "-t\">" + Escape(title) +
+        "</title><desc id=\"" + Escape(id) + "-d\">" + Escape(desc) + "</desc>";
+    const double axisY = kTop + kRow * bars.size();
+    s += "<g class=\"axis\">";
+    for (int i = 0; i <= 4; ++i) {
+        double v = xmax * i / 4.0;
+        s += "<line class=\"grid\" x1=\"" + F(X(v)) + "\" x2=\"" + F(X(v)) + "\" y1=\"" +
+             F(kTop - 6) + "\" y2=\"" + F(axisY) + "\"/><text x=\"" + F(X(v)) + "\" y=\"" +
+             F(axisY + 12) + "\" text-anchor=\"middle\">" +
+             (v == 0 ? std::string("0") : Proportion(v, 2)) + "</text>";
+    }
+    s += "</g>";
+    for (size_t i = 0; i < bars.size(); ++i) {
+        const DiscreteBar &b = bars[i];
+        double y = kTop + kRow * (static_cast<double>(i) + 0.5);
+        std::string tip = b.value + ": declared " +
+                          (std::isnan(b.declared) ? std::string("–") : Proportion(b.declared)) +
+                          ", observed " + Proportion(b.frequency) + " [" + Proportion(b.wilsonLo) +
+                          ", " + Proportion(b.wilsonHi) + "], " + std::to_string(b.count) + " of " +
+                          std::to_string(n);
+        s += "<g><title>" + Escape(tip) + "</title><text class=\"tick\" x=\"" + F(x0 - 8) +
+             "\" y=\"" + F(y) + "\" dy=\"0.32em\" text-anchor=\"end\">" +
+             Escape(Shorten(b.value, 13)) + "</text>";
+        s += "<path class=\"ci\" d=\"M" + F(X(b.wilsonLo)) + " " + F(y) + "H" + F(X(b.wilsonHi)) +
+             "\"/>";
+        if (!std::isnan(b.declared)) {
+            if (std::fabs(b.declared - b.frequency) >= 0.005) {
+                s += "<path class=\"shift\" d=\"M" + F(X(b.declared)) + " " + F(y) + "H" +
+                     F(X(b.frequency)) + "\"/>";
+            }
+            s += "<circle class=\"prior\" cx=\"" + F(X(b.declared)) + "\" cy=\"" + F(y) +
+                 "\" r=\"4.5\"/>";
+        }
+        s += "<circle class=\"posterior\" cx=\"" + F(X(b.frequency)) + "\" cy=\"" + F(y) +
+             "\" r=\"3.5\"/></g>";
+    }
+    double ly = h - 8;
+    s += "<g class=\"legend\"><circle class=\"prior\" cx=\"24\" cy=\"" + F(ly - 4) +
+         "\" r=\"4.5\"/><text x=\"33\" y=\"" + F(ly) +
+         "\">declared (prior)</text><circle class=\"posterior\" cx=\"150\" cy=\"" + F(ly - 4) +
+         "\" r=\"3.5\"/><text x=\"159\" y=\"" + F(ly) +
+         "\">observed (posterior, 95% CI)</text></g>";
+    return s + "</svg>";
+}
+
 Histogram BinValues(std::vector<double> values, int maxBins) {
     Histogram h;
     values.erase(

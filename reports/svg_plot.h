@@ -27,6 +27,16 @@ struct DiscreteBar {
 std::string DiscreteHistogramSvg(const std::string &id, const std::string &title,
                                  const std::vector<DiscreteBar> &bars, int64_t n);
 
+// Prior versus posterior of a discrete attr under evidence: one row per
+// value, a hollow <circle class="prior"> at the declared probability, a filled
+// <circle class="posterior"> at the observed frequency with its Wilson 95 %
+// whisker, and a <path class="shift"> between them (none when they coincide
+// within half a percentage point). Values without a declared probability get
+// no prior marker. A horizontal axis from 0 to the nicest bound that holds
+// every marker.
+std::string PriorPosteriorSvg(const std::string &id, const std::string &title,
+                              const std::vector<DiscreteBar> &bars, int64_t n);
+
 // Equal-width bins over [lo, hi].
 struct Histogram {
     double lo = 0, hi = 1;

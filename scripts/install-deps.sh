@@ -33,9 +33,10 @@ packages=(
 # when the commands are missing.
 if ! command -v node >/dev/null 2>&1; then packages+=(nodejs); fi
 if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
-# Optional: a headless browser for the report and X3D tests. Missing it skips
+# Optional: a headless browser for the report and X3D tests, and pdftotext
+# (poppler-utils) to read the text of the report's PDF. Missing them skips
 # those tests with a message; it never fails the install.
-optional=(chromium)
+optional=(chromium poppler-utils)
 
 missing=()
 for p in "${packages[@]}"; do

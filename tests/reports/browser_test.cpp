@@ -1,14 +1,19 @@
 // The report in a real browser: headless Chromium (Debian's `chromium`),
 // driven by tools/node/report-check.mjs through playwright-core, loads
 // report.html with no console errors, no network requests, a loaded contact
-// sheet, a working table script and a non-blank screenshot. Skips, saying why,
-// when node, Chromium or playwright-core is not installed.
+// sheet, a working table script, a layout that reads at 1400 and 800 px and a
+// non-blank screenshot; an embedded report copied alone to an empty folder
+// still shows every image; and Chromium prints it to a PDF
+// (scripts/report-pdf.sh) with pages and the report's text. Skips, saying
+// why, when node, Chromium or playwright-core is not installed (the PDF's text
+// check when pdftotext is not).
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_util.h"
@@ -43,6 +48,19 @@ std::string MissingTool() {
     return "";
 }
 
+// The page objects of a PDF: "/Type /Page" (with or without the space) not
+// followed by "s" (the page tree is /Pages).
+size_t PageObjects(const std::string &pdf) {
+    size_t n = 0;
+    for (const char *needle : {"/Type /Page", "/Type/Page"}) {
+        std::string nd = needle;
+        for (size_t at = pdf.find(nd); at != std::string::npos; at = pdf.find(nd, at + 1)) {
+            n += at + nd.size() >= pdf.size() || pdf[at + nd.size()] != 's';
+        }
+    }
+    return n;
+}
+
 struct Check {
     int status = -1;
     nlohmann::json result;
@@ -50,12 +68,12 @@ struct Check {
 };
 
 Check RunCheck(const std::string &report, const std::string &screenshot,
-               const std::string &fullPage) {
+               const std::string &fullPage, const std::string &extra = "") {
     std::string script = (fs::path(CONIECTURA_SOURCE_DIR) / "tools/node/report-check.mjs").string();
     std::string err = screenshot + ".stderr";
     std::string cmd = "node '" + script + "' '" + report + "' --screenshot '" + screenshot +
-                      "' --full-page '" + fullPage + "' --chromium '" + Chromium() + "' 2>'" + err +
-                      "'";
+                      "' --full-page '" + fullPage + "' --chromium '" + Chromium() + "' " + extra +
+                      " 2>'" + err + "'";
     Check c;
     FILE *pipe = ::popen(cmd.c_str(), "r");
     if (!pipe) return c;
@@ -107,7 +125,17 @@ TEST_P(BrowserTest, ReportLoadsWithoutErrorsAndShowsTheContactSheet) {
     in.files = {{"tables/elements.csv", "every element"}};
     ASSERT_EQ(WriteReport(in, dir / "report.html"), "");
 
-    Check c = RunCheck(dir / "report.html", dir / "screenshot.png", dir / "full_page.png");
+    // Embedded: the report alone, copied to an empty folder, is the whole report.
+    std::string report = dir / "report.html";
+    if (embed) {
+        fs::create_directories(dir / "alone");
+        fs::copy_file(report, dir / "alone/report.html");
+        report = dir / "alone/report.html";
+    }
+    fs::create_directories(dir / "shots");
+    Check c =
+        RunCheck(report, dir / "screenshot.png", dir / "full_page.png",
+                 "--layout-shots '" + (dir / "shots") + "'" + (embed ? " --self-contained" : ""));
     ASSERT_FALSE(c.result.is_discarded()) << "report-check printed no JSON:\n" << c.output;
     const nlohmann::json &r = c.result;
     EXPECT_EQ(c.status, 0) << c.output;
@@ -118,13 +146,52 @@ TEST_P(BrowserTest, ReportLoadsWithoutErrorsAndShowsTheContactSheet) {
     EXPECT_EQ(r["contactSheet"]["naturalWidth"], 720);
     EXPECT_EQ(r["images"]["total"], 3);
     EXPECT_EQ(r["images"]["loaded"], 3);
+    if (embed) {
+        EXPECT_TRUE(r["images"]["notEmbedded"].empty()) << r["images"].dump();
+    }
     EXPECT_GT(r["screenshot"]["foregroundFraction"].get<double>(), 0.02);
     EXPECT_GE(r["screenshot"]["colours"].get<int>(), 8);
-    for (const char *k : {"sortAscending", "sortDescending", "filterHidesAll",
-                          "filterClearedShowsAll", "hideCertain"}) {
+    for (const char *k :
+         {"sortAscending", "sortDescending", "filterHidesAll", "filterClearedShowsAll",
+          "certainCollapsed", "showCertain", "hideCertain"}) {
         EXPECT_TRUE(r["interactions"].value(k, false)) << k << ": " << r["interactions"].dump();
     }
+    // Tables that read at both widths: every cell measured, none over three
+    // lines, nothing scrolled off, no horizontal scroll on the page.
+    for (const char *width : {"1400", "800"}) {
+        const nlohmann::json &l = r["layout"][width];
+        ASSERT_TRUE(l.is_object()) << width << ": " << r["layout"].dump();
+        EXPECT_GT(l["cellsMeasured"].get<int>(), 500) << width;
+        EXPECT_TRUE(l["tallCells"].empty()) << width << ": " << l["tallCells"].dump(2);
+        EXPECT_TRUE(l["overflowingTables"].empty()) << width << ": " << l.dump(2);
+        EXPECT_LE(l["pageScrollWidth"].get<int>(), l["clientWidth"].get<int>()) << width;
+        EXPECT_TRUE(fs::exists(dir / ("shots/layout-" + std::string(width) + ".png")));
+    }
     EXPECT_TRUE(fs::exists(dir / "screenshot.png"));
+    if (!embed) return;
+
+    // Printed by headless Chromium: a PDF with pages and the report's text.
+    std::string pdf = dir / "report.pdf";
+    std::string cmd = "CHROMIUM='" + Chromium() + "' '" + CONIECTURA_SOURCE_DIR +
+                      "/scripts/report-pdf.sh' '" + report + "' '" + pdf + "' >'" +
+                      (dir / "pdf.log") + "' 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << base::ReadFile(dir / "pdf.log").value_or("");
+    std::string bytes = base::ReadFile(pdf).value_or("");
+    ASSERT_EQ(bytes.rfind("%PDF-", 0), 0u) << "not a PDF";
+    size_t pages = PageObjects(bytes);
+    EXPECT_GT(pages, 1u) << "the report fits on one page?";
+    if (std::system("command -v pdftotext >/dev/null 2>&1") != 0) {
+        std::cout << "[  SKIPPED ] the PDF's text: pdftotext not found (Debian's poppler-utils)\n";
+        return;
+    }
+    std::string text = dir / "report.txt";
+    ASSERT_EQ(std::system(("pdftotext -layout '" + pdf + "' '" + text + "'").c_str()), 0);
+    std::string words = base::ReadFile(text).value_or("");
+    EXPECT_NE(words.find("Atrium house: window and door hypotheses"), std::string::npos)
+        << words.substr(0, 2000);
+    EXPECT_NE(words.find("Results in brief"), std::string::npos);
+    EXPECT_NE(words.find("Goodness of fit"), std::string::npos);
+    EXPECT_NE(words.find("excavation report 1978, trench B"), std::string::npos);
 }
 
 // The check is not vacuous: a script error, a network request and a broken

@@ -81,8 +81,10 @@ inline eval::InitialShape Mass(double w, double d, double h) {
 // Samples `program` and writes every table of a sample output folder into
 // `dir`, as `coniectura sample` does. `require` is evidence text or "".
 inline void WriteStudy(const std::string &dir, const eval::Program &program, int64_t n,
-                       uint64_t seed, const std::string &require = "") {
-    std::vector<eval::InitialShape> shapes = {Mass(12, 8, 10)};
+                       uint64_t seed, const std::string &require = "",
+                       eval::InitialShape shape = Mass(12, 8, 10),
+                       const std::string &rules = "rich.cga") {
+    std::vector<eval::InitialShape> shapes = {shape};
     sampler::SampleOptions o;
     o.n = n;
     o.seed = seed;
@@ -91,7 +93,7 @@ inline void WriteStudy(const std::string &dir, const eval::Program &program, int
     if (!require.empty()) {
         base::DiagnosticSink sink;
         std::optional<sampler::Evidence> ev =
-            sampler::Evidence::Parse(require, "--require", program, {"Mass"}, sink);
+            sampler::Evidence::Parse(require, "--require", program, {shape.name}, sink);
         ASSERT_TRUE(ev) << sink.ToString();
         o.evidence.push_back(std::move(*ev));
         evidence.push_back(require);
@@ -102,10 +104,10 @@ inline void WriteStudy(const std::string &dir, const eval::Program &program, int
         [&](const sampler::SampleRow &r) { sampler::AppendSampleRow(r, samples); });
     ASSERT_EQ(base::WriteFileAtomic(dir + "/samples.csv", samples), "");
     sampler::StudyInfo info;
-    info.rules = "rich.cga";
-    info.command = "coniectura sample rich.cga --mass 12x8x10 --n " + std::to_string(n);
+    info.rules = rules;
+    info.command = "coniectura sample " + rules + " --mass 12x8x10 --n " + std::to_string(n);
     info.evidence = evidence;
-    info.shapeNames = {"Mass"};
+    info.shapeNames = {shape.name};
     info.seed = seed;
     info.n = n;
     ASSERT_EQ(sampler::WriteTables(dir, program, run, info), "");

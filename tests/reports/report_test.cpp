@@ -5,6 +5,7 @@
 #include "core/base/file_util.h"
 #include "report_fixture.h"
 #include "reports/html.h"
+#include "reports/report_internal.h"
 #include "reports/svg_plot.h"
 #include "sampler/compare.h"
 #include "sampler/stats/apa.h"
@@ -46,6 +47,14 @@ class ReportTest : public ::testing::Test {
 };
 TempDir *ReportTest::dir_ = nullptr;
 StudyTables *ReportTest::tables_ = nullptr;
+
+// The table row (from "<tr" to "</tr>") that contains `needle`.
+std::string RowWith(const std::string &table, const std::string &needle) {
+    size_t at = table.find(needle);
+    if (at == std::string::npos) return "";
+    size_t from = table.rfind("<tr", at), to = table.find("</tr>", at);
+    return table.substr(from, to - from);
+}
 
 // Body rows of the table with this id.
 size_t TableRows(const std::string &html, const std::string &id) {
@@ -108,7 +117,7 @@ TEST_F(ReportTest, PrintsTheGoodnessOfFitTestsApaStyleWithCorrectedPValues) {
     std::string gof = Between(html, "<table id=\"gof-table\"", "</table>");
     ASSERT_FALSE(tables_->gof.empty());
     for (const GofRow &g : tables_->gof) {
-        std::string row = Between(gof, Escape(g.subject), "</tr>");
+        std::string row = RowWith(gof, Escape(g.subject));
         ASSERT_FALSE(row.empty()) << g.subject;
         EXPECT_NE(row.find(Escape(g.text)), std::string::npos) << row;  // "χ²(2, N = 400) = …"
         EXPECT_NE(row.find(">" + Escape(PCell(g.p)) + "<"), std::string::npos) << row;
@@ -147,7 +156,8 @@ TEST_F(ReportTest, DrawsAHistogramPerAttr) {
     std::string height = Between(html, "Reported values of height", "</svg>");
     EXPECT_EQ(Count(height, "class=\"bar\""), 3u);
     // The attr's own goodness-of-fit result stands beside its plot.
-    std::string card = Between(html, "<code>storeys</code>", "</article>");
+    std::string card = Between(Between(html, "<section id=\"attrs\"", "</section>"),
+                               "<code>storeys</code>", "</article>");
     EXPECT_NE(card.find("χ²(2, N = 400)"), std::string::npos) << card;
 }
 
@@ -175,7 +185,7 @@ TEST_F(ReportTest, EscapesEveryPieceOfStudyText) {
     for (const char *escaped :
          {"hip &lt;&amp;&quot;&gt;", "Villa &lt;b&gt;&amp;&lt;/b&gt; &quot;quoted&quot;",
           "Is 1 &lt; 2 &amp; &#39;so&#39;?", "&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;",
-          "Lot/&lt;Odd&gt;&amp;&quot;&#39;", "bad &lt;/td&gt; &quot;thing&quot;"}) {
+          "Lot/<wbr>&lt;Odd&gt;&amp;&quot;&#39;", "bad &lt;/td&gt; &quot;thing&quot;"}) {
         EXPECT_NE(html.find(escaped), std::string::npos) << escaped;
     }
     EXPECT_EQ(Count(html, "<script"), 1u);  // the report's own, nothing else
@@ -200,7 +210,8 @@ TEST_F(ReportTest, CitesSourcesBesideUncertainElementsAndAttrs) {
         EXPECT_EQ(certainRow.find("#src-"), std::string::npos);
     }
     // The attr's card shows its citation in full, with its location.
-    std::string card = Between(html, "<code>storeys</code>", "</article>");
+    std::string card = Between(Between(html, "<section id=\"attrs\"", "</section>"),
+                               "<code>storeys</code>", "</article>");
     EXPECT_NE(card.find("excavation report 1978, trench B"), std::string::npos);
     EXPECT_NE(card.find("rich.cga:4:1"), std::string::npos);
     // The Sources section lists them all, each an anchor.
@@ -232,8 +243,25 @@ TEST_F(ReportTest, EmbedsOrLinksItsImages) {
     EXPECT_NE(embedded.find("Image not available"), std::string::npos);
     EXPECT_NE(embedded.find("img-src data:;"), std::string::npos);  // CSP: nothing from elsewhere
 
-    in.imageMode = ImageMode::Link;
+    // A preview is embedded instead of the file, and the figure links the file.
     in.reportDir = out.path.string();
+    in.images.contactSheet->preview = ImagePreview{"JPEG bytes", "image/jpeg", 32, 20};
+    std::string previewed = RenderReport(in);
+    std::string sheet = Between(previewed, "<figure class=\"contact-sheet\">", "</figure>");
+    EXPECT_NE(sheet.find("src=\"data:image/jpeg;base64," + Base64("JPEG bytes") + "\""),
+              std::string::npos)
+        << sheet;
+    EXPECT_NE(sheet.find("width=\"32\" height=\"20\""), std::string::npos) << sheet;
+    EXPECT_NE(sheet.find("<a class=\"full\" href=\"contact%20sheet.png\">"), std::string::npos);
+    EXPECT_NE(sheet.find(">full size</a>"), std::string::npos);
+    EXPECT_EQ(sheet.find(Base64(png)), std::string::npos);
+    // Every <img> of the page is a data: URI: report.html alone is the report.
+    for (size_t at = previewed.find("<img src=\""); at != std::string::npos;
+         at = previewed.find("<img src=\"", at + 1)) {
+        EXPECT_EQ(previewed.compare(at + 10, 5, "data:"), 0) << previewed.substr(at, 80);
+    }
+
+    in.imageMode = ImageMode::Link;
     std::string linked = RenderReport(in);
     EXPECT_EQ(linked.find("base64"), std::string::npos);
     EXPECT_NE(linked.find("src=\"contact%20sheet.png\""), std::string::npos);
@@ -439,6 +467,70 @@ TEST(Html, EscapesBase64AndNumbers) {
     EXPECT_EQ(Number(2000), "2000");
     EXPECT_EQ(Number(1234567), "1234567");
     EXPECT_EQ(Number(0.41333333), "0.4133");
+}
+
+}  // namespace
+}  // namespace coniectura::reports
+
+namespace coniectura::reports {
+namespace {
+
+// Each source once in the Sources section, naming everything it documents;
+// the marks of one subject cite it once.
+TEST(ReportSources, ListsEachSourceOnceWithEverySubject) {
+    ReportInput in;
+    in.citations = {{"winW", "fixed, no uncertainty", "l3.cga:18:1"},
+                    {"winH", "60%: from \"arch. source\"", "l3.cga:22:5"},
+                    {"Sub", "fixed, no uncertainty", "l3.cga:40:1"},
+                    {"Sub", "fixed, no uncertainty", "l3.cga:41:1"}};
+    {
+        std::string html = RenderReport(in);
+        std::string sources = testing::Between(html, "<ol class=\"bibliography\">", "</ol>");
+        EXPECT_EQ(testing::Count(sources, "<li id=\"src-"), 2u) << sources;
+        EXPECT_EQ(testing::Count(sources, "fixed, no uncertainty"), 1u);
+        std::string first = testing::Between(sources, "<li id=\"src-1\">", "</li>");
+        EXPECT_NE(first.find("<code>winW</code>, l3.cga:18:1"), std::string::npos) << first;
+        EXPECT_NE(first.find("<code>Sub</code>, l3.cga:40:1"), std::string::npos) << first;
+        EXPECT_NE(first.find("<code>Sub</code>, l3.cga:41:1"), std::string::npos) << first;
+        EXPECT_NE(sources.find("<li id=\"src-2\">60%: from &quot;arch. source&quot;"),
+                  std::string::npos);
+    }
+    detail::CitationIndex cites(in.citations);
+    std::string marks = cites.Marks(cites.For({"Sub", "winW"}));
+    EXPECT_EQ(testing::Count(marks, "<a class=\"cite\""), 1u) << marks;
+    EXPECT_NE(marks.find("href=\"#src-1\""), std::string::npos);
+}
+
+// An attr the evidence makes certain keeps its sources and shows the values
+// the rules declare that no kept hypothesis took.
+TEST(ReportSources, AnAttrMadeCertainByEvidenceKeepsItsSourceAndUnseenValues) {
+    testing::TempDir dir("certain_attr");
+    eval::Program p = testing::CompileRules(testing::kRichRules);
+    testing::WriteStudy(dir.path.string(), p, 200, 3, "storeys == 2");
+    base::DiagnosticSink sink;
+    std::optional<StudyTables> t = ReadStudyTables(dir.path.string(), sink);
+    ASSERT_TRUE(t) << sink.ToString();
+    size_t storeyRows = 0;
+    for (const AttrRow &a : t->attrs) {
+        if (a.attr != "storeys") continue;
+        ++storeyRows;
+        EXPECT_EQ(a.count, a.value == "2" ? a.n : 0) << a.value;
+    }
+    EXPECT_EQ(storeyRows, 3u);
+    ReportInput in;
+    in.tables = std::move(*t);
+    in.citations = {{"storeys", "excavation report 1978, trench B", "rich.cga:4:1"}};
+    std::string html = RenderReport(in);
+    std::string card =
+        testing::Between(testing::Between(html, "<section id=\"attrs\"", "</section>"),
+                         "<code>storeys</code>", "</article>");
+    EXPECT_NE(card.find("badge certain"), std::string::npos) << card;
+    EXPECT_NE(card.find("excavation report 1978, trench B"), std::string::npos) << card;
+    EXPECT_NE(card.find("<td><code>1</code></td>"), std::string::npos) << card;
+    EXPECT_NE(card.find("<td><code>3</code></td>"), std::string::npos) << card;
+    // The prior-versus-posterior plot shows the ruled-out values at 0.
+    std::string prior = testing::Between(html, "<section id=\"prior-posterior\"", "</section>");
+    EXPECT_NE(prior.find("1: declared .500, observed .000"), std::string::npos) << prior;
 }
 
 }  // namespace

@@ -304,8 +304,13 @@ TEST_F(Study, HousesGetFloorPlansBesideTheirPictures) {
     EXPECT_EQ(PngStems(Path("one/thumbnails"), "plan_"), samples);
     EXPECT_TRUE(fs::exists(Path("one/plan_sheet.png")));
     std::string report = coniectura::base::ReadFile(Path("one/report.html")).value_or("");
-    EXPECT_NE(report.find("src=\"plan_sheet.png\""), std::string::npos);
-    EXPECT_NE(report.find("src=\"contact_sheet.png\""), std::string::npos);
+    // Embedded (report.html alone is the report), and listed among the files.
+    EXPECT_NE(report.find("<figure class=\"plan-sheet\"><img src=\"data:image/"),
+              std::string::npos);
+    EXPECT_NE(report.find("<figure class=\"contact-sheet\"><img src=\"data:image/"),
+              std::string::npos);
+    EXPECT_NE(report.find("href=\"plan_sheet.png\""), std::string::npos);
+    EXPECT_NE(report.find("href=\"contact_sheet.png\""), std::string::npos);
 
     // Each exported model has its plan beside it, and the report links it.
     int models = 0;
