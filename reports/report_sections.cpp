@@ -50,6 +50,25 @@ std::string PTd(double p) {
     return NumTd(p, PCell(p));
 }
 
+// A test's method, short in the cell (a column of full names made every row
+// several lines tall at 800 px), in full as the cell's tooltip.
+std::string MethodTd(const std::string &method) {
+    std::string shortName = method;
+    auto has = [&](const char *s) { return method.find(s) != std::string::npos; };
+    if (has("Pearson chi-squared"))
+        shortName = has("Yates") ? "χ², Yates" : "χ²";
+    else if (has("Kolmogorov"))
+        shortName = has("against ") ? "KS " + method.substr(method.find("against ")) : "KS";
+    else if (has("Fisher's exact"))
+        shortName = "Fisher exact";
+    else if (has("Monte Carlo multinomial"))
+        shortName = "exact, Monte Carlo";
+    else if (has("exact multinomial"))
+        shortName = "exact";
+    if (shortName == method) return "<td>" + Escape(method) + "</td>";
+    return "<td><abbr title=\"" + Escape(method) + "\">" + Escape(shortName) + "</abbr></td>";
+}
+
 // A corrected p-value, with a "differs" badge when it is below α.
 std::string FlaggedPTd(double p, bool flag) {
     if (!flag) return PTd(p);
@@ -470,7 +489,7 @@ std::string GofSection(const ReportInput &in) {
         body += std::string("<tr") + (flag ? " class=\"flag\"" : "") + " title=\"" +
                 Escape(g.text + " (" + CorrectedText(g.pHolm, g.pBh) + ")") +
                 "\"><td class=\"key\">" + KeyHtml(g.subject) + "</td><td>" +
-                Escape(sampler::ToString(g.kind)) + "</td><td>" + Escape(g.method) + "</td>" +
+                Escape(sampler::ToString(g.kind)) + "</td>" + MethodTd(g.method) +
                 NumTd(g.statistic, Statistic(g.method, g.statistic)) + NumTd(g.df, Number(g.df)) +
                 NumTd(static_cast<double>(g.n), std::to_string(g.n)) + PTd(g.p) +
                 FlaggedPTd(g.pHolm, flag) + PTd(g.pBh) + "</tr>\n";
@@ -515,7 +534,7 @@ std::string ComparisonSection(const ReportInput &in) {
             std::string("<tr") + (flag ? " class=\"flag\"" : "") + " title=\"" +
             Escape(r.text + (std::isnan(r.p) ? "" : " (" + CorrectedText(r.pHolm, r.pBh) + ")")) +
             "\"><td class=\"key\">" + KeyHtml(r.subject) + "</td><td>" +
-            Escape(sampler::ToString(r.kind)) + "</td><td>" + Escape(r.test) + "</td>" +
+            Escape(sampler::ToString(r.kind)) + "</td>" + MethodTd(r.test) +
             NumTd(r.statistic, std::isnan(r.statistic) ? "–" : stat) +
             NumTd(r.effect, Proportion(r.effect, 2)) +
             NumTd(r.frequencyA, Proportion(r.frequencyA)) +

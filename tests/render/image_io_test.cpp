@@ -109,6 +109,47 @@ TEST(ImageIo, PngAndJpegRoundTripAndFilesAreReproducible) {
     EXPECT_LT(err / static_cast<double>(img.pixels.size()), 10.0);  // q95 on a noisy render
 }
 
+// The report's previews: an area-filtered downscale and JPEG bytes in memory.
+TEST(ImageIo, DownscaledAveragesTheCoveredPixelsAndEncodeJpegMatchesWriteJpeg) {
+    Image8 img(4, 2, 3);
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            uint8_t *p = img.At(x, y);
+            p[0] = static_cast<uint8_t>(x * 60 + y * 10);  // 0 60 120 180 / 10 70 130 190
+            p[1] = 200;
+            p[2] = static_cast<uint8_t>(y * 100);
+        }
+    }
+    // Within the bounds: unchanged.
+    EXPECT_EQ(Downscaled(img, 4, 2).pixels, img.pixels);
+    EXPECT_EQ(Downscaled(img, 100, 100).pixels, img.pixels);
+    // Halved: each output pixel is the mean of a 2x2 block.
+    Image8 half = Downscaled(img, 2, 10);
+    ASSERT_EQ(half.width, 2);
+    ASSERT_EQ(half.height, 1);
+    EXPECT_EQ(half.At(0, 0)[0], 35);   // (0 + 60 + 10 + 70) / 4
+    EXPECT_EQ(half.At(1, 0)[0], 155);  // (120 + 180 + 130 + 190) / 4
+    EXPECT_EQ(half.At(0, 0)[1], 200);
+    EXPECT_EQ(half.At(1, 0)[2], 50);
+    // A third of the width: output pixels straddle source pixels by area.
+    Image8 third = Downscaled(img, 3, 2);  // scale 0.75: 3 x 2 (rounded)
+    ASSERT_EQ(third.width, 3);
+    ASSERT_EQ(third.height, 2);
+    // First output pixel covers x in [0, 4/3): 1 of pixel 0 and 1/3 of pixel 1.
+    EXPECT_EQ(third.At(0, 0)[0], 15);  // (0 * 1 + 60 / 3) / (4 / 3) = 15
+
+    Image8 render = ToneMapImage(SmallRender());
+    std::vector<uint8_t> bytes;
+    ASSERT_EQ(EncodeJpeg(render, bytes, 80), "");
+    ASSERT_GT(bytes.size(), 4u);
+    EXPECT_EQ(bytes[0], 0xFF);
+    EXPECT_EQ(bytes[1], 0xD8);  // JPEG start of image
+    std::string dir = testmodels::ScratchDir("jpeg_bytes");
+    ASSERT_EQ(WriteJpeg(dir + "/a.jpg", render, 80), "");
+    std::string file = *base::ReadFile(dir + "/a.jpg");
+    EXPECT_EQ(std::string(bytes.begin(), bytes.end()), file);
+}
+
 TEST(ImageIo, FailedWritesNameTheFileAndLeaveNothing) {
     std::string dir = testmodels::ScratchDir("fail");
     Image8 img(4, 4, 3);

@@ -19,6 +19,7 @@
 #include "core/base/file_util.h"
 #include "report_fixture.h"
 #include "reports/report.h"
+#include "sampler/compare.h"
 
 namespace coniectura::reports {
 namespace {
@@ -123,6 +124,19 @@ TEST_P(BrowserTest, ReportLoadsWithoutErrorsAndShowsTheContactSheet) {
     in.provenance.started = "2026-01-01T10:00:00Z";
     in.provenance.finished = "2026-01-01T10:00:02Z";
     in.files = {{"tables/elements.csv", "every element"}};
+    // A comparison with a study of other branch probabilities: its table must
+    // read at 800 px too.
+    std::string rules = testing::kRichRules;
+    rules.replace(rules.find("40%: Window"), 11, "60%: Window");
+    rules.replace(rules.find("30%: Door"), 9, "10%: Door");
+    fs::create_directories(dir / "other");
+    testing::WriteStudy(dir / "other", testing::CompileRules(rules), 300, 12,
+                        "count(\"Door\") >= 1");
+    std::string error;
+    std::vector<sampler::ComparisonRow> rows =
+        sampler::CompareStudies(tables, dir / "other", error);
+    ASSERT_EQ(error, "");
+    in.comparison = Comparison{"window study", "fewer doors", rows};
     ASSERT_EQ(WriteReport(in, dir / "report.html"), "");
 
     // Embedded: the report alone, copied to an empty folder, is the whole report.
