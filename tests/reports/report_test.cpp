@@ -308,6 +308,26 @@ TEST_F(ReportTest, ShowsThePlanSheetBesideTheContactSheet) {
     EXPECT_NE(html.find("<a href=\"#contact-sheet\">Floor plans</a>"), std::string::npos);
 }
 
+// The contact sheets of further views get a section of their own at the
+// page's width, never a tile of the frequency-map grid.
+TEST_F(ReportTest, ShowsFurtherViewsAsSheetsNotAsMaps) {
+    TempDir out("views");
+    std::string png = testing::MakePng(64, 40);
+    ASSERT_EQ(base::WriteFileAtomic(out / "contact_sheet_top.png", png), "");
+    ASSERT_EQ(base::WriteFileAtomic(out / "freq_Window.png", png), "");
+    ReportInput in = Input();
+    in.images.moreSheets.push_back({out / "contact_sheet_top.png", "Contact sheet, top view", ""});
+    in.images.frequencyMaps.push_back({out / "freq_Window.png", "P(Window)", ""});
+    std::string html = RenderReport(in);
+    std::string views = Between(html, "<section id=\"views\"", "</section>");
+    EXPECT_NE(views.find("<figure class=\"contact-sheet view\">"), std::string::npos) << views;
+    EXPECT_NE(views.find("Contact sheet, top view"), std::string::npos);
+    std::string maps = Between(html, "<section id=\"maps\"", "</section>");
+    EXPECT_EQ(Count(maps, "<figure"), 1u);
+    EXPECT_EQ(maps.find("top view"), std::string::npos);
+    EXPECT_NE(html.find("<a href=\"#views\">Other views</a>"), std::string::npos);
+}
+
 TEST_F(ReportTest, ShowsTheComparisonOfTwoStudies) {
     TempDir other("other");
     std::string rules = testing::kRichRules;
