@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/base/hash.h"
+#include "core/base/stack.h"
 #include "sampler/csv.h"
 
 namespace coniectura::sampler {
@@ -339,9 +340,18 @@ class Wave {
     std::vector<ChunkResult> results_;
 };
 
-// Rejection sampling gives up when, after options.hopelessAfter attempts,
-// samples are accepted at a rate below options.hopelessRate.
+// Rejection sampling gives up when the first options.failFastAfter attempts
+// all failed, or when, after options.hopelessAfter attempts, samples are
+// accepted at a rate below options.hopelessRate.
 bool Hopeless(const SampleOptions &options, SampleRun &run) {
+    const Aggregate &a = run.aggregate;
+    if (options.failFastAfter > 0 && run.attempts >= options.failFastAfter &&
+        a.failed == run.attempts && !a.failures.empty()) {
+        run.hopeless = true;
+        run.stopReason = "the first " + std::to_string(run.attempts) +
+                         " attempts all failed: " + a.failures.front().diagnostic.ToString();
+        return true;
+    }
     if (run.attempts < options.hopelessAfter ||
         static_cast<double>(run.aggregate.accepted) >=
             options.hopelessRate * static_cast<double>(run.attempts)) {
@@ -363,6 +373,9 @@ SampleRun RunSamples(const eval::Program &program, const std::vector<eval::Initi
     Runner runner(program, shapes, options);
     SampleRun run{runner.NewAggregate(), 0, false, {}, {}};
     int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    // Workers hold a derivation's stack (core/base/stack.h) as the main thread
+    // does: where a derivation stops never depends on the thread running it.
+    tbb::global_control stack(tbb::global_control::thread_stack_size, base::kWorkerStack);
     tbb::task_arena arena(threads);
     const int64_t piece = ChunkSize(options);
     const int64_t size = sink.ChunkSamples() > 0 ? sink.ChunkSamples() : piece;
@@ -372,12 +385,19 @@ SampleRun RunSamples(const eval::Program &program, const std::vector<eval::Initi
     // merged, in order, before the next wave starts.
     const int64_t wavePieces = std::max<int64_t>(16 * threads, 32);
     const int64_t waveChunks = std::max<int64_t>(1, wavePieces / ((size + piece - 1) / piece));
+    const int64_t firstWave = std::max<int64_t>(1, threads / ((size + piece - 1) / piece));
     Aggregate &total = run.aggregate;
     const int shards = std::max(options.shardCount, 1);
     const int64_t target = shards > 1 ? (options.n + shards - 1) / shards : options.n;
     for (int64_t next = 0; total.accepted < target && !run.hopeless && run.error.empty();) {
         int64_t remaining = target - total.accepted;
-        int64_t chunks = std::min<int64_t>(waveChunks, (remaining + size - 1) / size) * shards;
+        int64_t chunks = std::min<int64_t>(waveChunks, (remaining + size - 1) / size);
+        // The first wave is no larger than it must be to see whether the
+        // first attempts all fail (and to keep every thread busy).
+        if (next == 0 && options.failFastAfter > 0)
+            chunks =
+                std::min(chunks, std::max(firstWave, (options.failFastAfter + size - 1) / size));
+        chunks *= shards;
         int64_t count = std::min(chunks * size, maxAttempts - next);
         if (count <= 0) break;
         Wave wave(runner, sink, piece, size, next, count, options.shardIndex, shards);

@@ -41,6 +41,12 @@ struct SampleOptions {
     // are accepted after `hopelessAfter` attempts, or after `maxAttempts`.
     int64_t hopelessAfter = 100'000;
     double hopelessRate = 1e-4;
+    // It gives up at once when the first `failFastAfter` attempts (or more:
+    // it looks at whole chunks) all failed with an error, none rejected by
+    // the evidence: rules that always fail (runaway recursion, a shape
+    // explosion). A study whose samples succeed with probability p stops so
+    // with probability (1 - p)^100: 2.7e-5 for p = 10 %. 0: never.
+    int64_t failFastAfter = 100;
     int64_t maxAttempts = 0;  // 0: n * 10,000 + hopelessAfter
     // Shard `shardIndex` of `shardCount` (job arrays, MPI ranks): only chunks
     // k with k % shardCount == shardIndex are sampled, each whole, until the

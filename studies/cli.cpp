@@ -75,7 +75,7 @@ void AddInputOptions(CLI::App &cmd, InputOptions &o) {
     cmd.add_option("--asset-root", o.assetRoots, "extra folder assets may be read from");
     cmd.add_option("--style", o.style, "the rule file's style to evaluate (default: Default)");
     cmd.add_option("--workspace", o.workspace, "CityEngine workspace: /Project/… imports");
-    cmd.add_option("--max-depth", o.maxDepth, "rule applications on one path")
+    cmd.add_option("--max-depth", o.maxDepth, "levels of nesting on one path (rules, parts, calls)")
         ->check(CLI::Range(1, 100000));
     cmd.add_option("--max-shapes", o.maxShapes, "shapes in one derivation")
         ->check(CLI::Range(int64_t{1}, int64_t{1'000'000'000}));

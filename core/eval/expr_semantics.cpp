@@ -1,5 +1,7 @@
 #include "core/eval/expr_semantics.h"
 
+#include <cmath>
+
 namespace coniectura::eval::detail {
 
 Value BinaryOperator(const CExpr &e, const Value &a, const Value &b) {
@@ -32,13 +34,21 @@ Value BinaryOperator(const CExpr &e, const Value &a, const Value &b) {
         Fail(e.loc, std::string("operator: expected two floats, found a ") + TypeName(a) +
                         " and a " + TypeName(b));
     }
+    // Finite operands give a finite result, or the sample fails here (nan
+    // and inf from elsewhere, float("x"), pass through as in CGA).
+    auto finite = [&](double r) {
+        if (!std::isfinite(r) && std::isfinite(*x) && std::isfinite(*y))
+            Fail(e.loc, "arithmetic overflow: " + ToString(Value(*x)) + " and " +
+                            ToString(Value(*y)) + " give " + ToString(Value(r)));
+        return r;
+    };
     switch (e.op) {
-    case ExprOp::Add: return *x + *y;
-    case ExprOp::Sub: return *x - *y;
-    case ExprOp::Mul: return *x * *y;
+    case ExprOp::Add: return finite(*x + *y);
+    case ExprOp::Sub: return finite(*x - *y);
+    case ExprOp::Mul: return finite(*x * *y);
     case ExprOp::Div:
         if (*y == 0) Fail(e.loc, "division by zero");
-        return *x / *y;
+        return finite(*x / *y);
     case ExprOp::Mod:
         if (*y == 0) Fail(e.loc, "modulo by zero");
         return std::fmod(*x, *y);

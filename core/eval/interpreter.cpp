@@ -77,10 +77,22 @@ Evaluator Evaluator::Silent() const {
 }
 
 void Evaluator::EnterRule(const CRule &rule) {
+    EnterLevel(rule.loc, rule.name);
+}
+
+void Evaluator::EnterLevel(const FileLoc &loc, const std::string &name) {
+    CheckStack(loc, name);
     if (++depth_ > opt_.maxDepth) {
-        Fail(rule.loc, "derivation deeper than " + std::to_string(opt_.maxDepth) +
-                           " rules (runaway recursion in '" + rule.name + "'?)");
+        Fail(loc, "derivation nested deeper than " + std::to_string(opt_.maxDepth) +
+                      " levels of rules, parts, calls and attrs (runaway recursion in '" + name +
+                      "'?)");
     }
+}
+
+void Evaluator::StackExhausted(const FileLoc &loc, const std::string &name) const {
+    Fail(loc, "derivation nested too deeply for its " +
+                  std::to_string(base::kDerivationStack >> 20) + " MB stack (runaway recursion" +
+                  (name.empty() ? std::string("?)") : " in '" + name + "'?)"));
 }
 
 void Evaluator::EvaluateAttr(int32_t slot) {
@@ -88,12 +100,19 @@ void Evaluator::EvaluateAttr(int32_t slot) {
     const CAttr &a = prog_.attrs[slot];
     if (attrs_->state[slot] == 1) Fail(a.loc, "attr '" + a.name + "' depends on itself");
     attrs_->state[slot] = 1;
+    // A chain of attrs, each needing the next, nests like calls.
+    CheckStack(a.loc, a.name);
+    if (++depth_ > opt_.maxDepth) {
+        Fail(a.loc, "attr '" + a.name + "': attrs needing one another nest deeper than " +
+                        std::to_string(opt_.maxDepth) + " levels");
+    }
     Shape s;
     s.scope = initial_->scope;
     s.geometry = initial_->geometry;
     s.parentScope = initial_->scope;
     s.rng = AttrStream(shapeSeed_, a.name);
     (*attrs_->values)[slot] = Eval(*attrs_->init[slot], s, Frame{});
+    LeaveLevel();
     attrs_->state[slot] = 2;
 }
 
@@ -173,6 +192,9 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
     case ExprOp::Param: return f.params[e.index];
     case ExprOp::Attr:
     case ExprOp::Const: return AttrValue(e.index, s);
+    default: CheckStack(e.loc, ""); break;
+    }
+    switch (e.op) {
     case ExprOp::ShapeAttr: {
         if (static_cast<ShapeAttrId>(e.sub) == ShapeAttrId::Material) {
             return MaterialValue(s, e.index);
@@ -191,12 +213,9 @@ Value Evaluator::Eval(const CExpr &e, Shape &s, const Frame &f) {
         std::vector<Value> args;
         args.reserve(e.kids.size());
         for (const CExpr &k : e.kids) args.push_back(Eval(k, s, f));
-        if (++depth_ > opt_.maxDepth) {
-            Fail(e.loc, "function calls nested deeper than " + std::to_string(opt_.maxDepth) +
-                            " (runaway recursion in '" + fn.name + "'?)");
-        }
+        EnterLevel(e.loc, fn.name);
         Value v = Eval(fn.body, s, Frame{args.data()});
-        --depth_;
+        LeaveLevel();
         return v;
     }
     case ExprOp::Relative: return Num(e.kids[0], s, f, "relative size") * s.scope.size[e.sub];
@@ -252,6 +271,7 @@ Derivation::Derivation(const Program &p, const DeriveOptions &o, DeriveResult &r
     : prog(p), opt(o), res(r), nodes(r.nodes), eval(p, o, o.recordChoices ? &r.choices : nullptr) {
     eval.printed = &r.printed;
     eval.warnings = &r.violations;
+    eval.SetStackFloor(base::StackFloor(base::kDerivationStack));
 }
 
 Derivation::~Derivation() = default;
@@ -307,6 +327,17 @@ uint64_t FormVariant(const Shape &s, uint64_t symbolHash) {
 }  // namespace
 
 void Derivation::EmitLeaf(const Shape &s, int32_t node, const FileLoc &loc) {
+    // Every number of an operation is finite, yet scopes may still overflow
+    // (s(1e300, …) then a split): no leaf carries a non-finite scope.
+    const Scope &sc = s.scope;
+    bool finite = true;
+    for (int a = 0; a < 3; ++a) {
+        finite = finite && std::isfinite(sc.origin[a]) && std::isfinite(sc.size[a]);
+        for (int b = 0; b < 3; ++b) finite = finite && std::isfinite(sc.axes[a][b]);
+    }
+    if (!finite)
+        Fail(loc, "the scope of '" + prog.symbols[nodes[node].symbol].name +
+                      "' is not finite (an operation overflowed)");
     res.leafNodes.push_back(node);
     res.leafShapes.push_back(initialIndex);
     if (opt.recordForms) {
@@ -372,7 +403,9 @@ void Derivation::Spawn(const CItem &item, const Shape &cur, const Frame &f, Ctx 
 
 void Derivation::RunPart(const CSuccessor &body, Shape &part, const Frame &f, Ctx &ctx) {
     bool spawned = false, alive = true;
+    eval.EnterLevel(ctx.loc, prog.symbols[ctx.label].name);
     RunItems(body, part, f, ctx, spawned, alive);
+    eval.LeaveLevel();
     if (!spawned && alive && !body.items.empty()) {
         // A part whose successor only changes the shape: a leaf named after
         // the rule that split it.
@@ -383,6 +416,7 @@ void Derivation::RunPart(const CSuccessor &body, Shape &part, const Frame &f, Ct
 
 void Derivation::RunItems(const CSuccessor &succ, Shape &cur, const Frame &f, Ctx &ctx,
                           bool &spawned, bool &alive) {
+    eval.CheckStack(ctx.loc, prog.symbols[ctx.label].name);
     for (const CItem &item : succ.items) {
         if (!alive) return;
         switch (item.kind) {

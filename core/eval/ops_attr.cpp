@@ -126,8 +126,9 @@ void RunReport(const CItem &item, Shape &cur, OpEnv &env) {
     if (!std::holds_alternative<std::string>(key)) {
         Fail(item.loc, "report(): the key must be a string");
     }
-    env.tree.res.reports.push_back(
-        {std::get<std::string>(key), env.Eval(item.args[1], cur), env.tree.initialIndex});
+    Value v = env.Eval(item.args[1], cur);
+    if (const double *d = std::get_if<double>(&v)) AsFinite(*d, item.args[1].loc, "report()");
+    env.tree.res.reports.push_back({std::get<std::string>(key), v, env.tree.initialIndex});
 }
 
 void RunPrint(const CItem &item, Shape &cur, OpEnv &env) {

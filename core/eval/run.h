@@ -5,6 +5,7 @@
 // measure pass (ops_measure.cpp), the house (house.cpp) and the operation
 // families (ops_*.cpp).
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/base/random.h"
+#include "core/base/stack.h"
 #include "core/eval/interpreter.h"
 #include "core/eval/op_table.h"
 #include "core/geom/floor_plan.h"
@@ -172,6 +174,13 @@ inline double AsNumber(const Value &v, const FileLoc &loc, const char *what) {
     Fail(loc, std::string(what) + ": expected a float, found a " + TypeName(v));
 }
 
+// An operation's number must be finite (nan or inf from float("x"), an
+// overflowing builtin such as exp(1000)): else the sample fails here.
+inline double AsFinite(double v, const FileLoc &loc, const char *what) {
+    if (std::isfinite(v)) return v;
+    Fail(loc, std::string(what) + ": expected a finite number, found " + ToString(Value(v)));
+}
+
 inline bool AsBool(const Value &v, const FileLoc &loc, const char *what) {
     if (const bool *b = std::get_if<bool>(&v)) return *b;
     Fail(loc, std::string(what) + ": expected a bool, found a " + TypeName(v));
@@ -257,7 +266,7 @@ class Evaluator {
         if (e.op == ExprOp::Literal) {
             if (const double *d = std::get_if<double>(&e.literal)) return *d;
         }
-        return AsNumber(Eval(e, s, f), e.loc, what);
+        return AsFinite(AsNumber(Eval(e, s, f), e.loc, what), e.loc, what);
     }
     const Value &AttrValue(int32_t slot, const Shape &s);
     int32_t Choose(const std::vector<double> &thresholds, int32_t site, Shape &s);
@@ -266,6 +275,18 @@ class Evaluator {
     // A rule application one deeper (fails past DeriveOptions::maxDepth).
     void EnterRule(const CRule &rule);
     void LeaveRule() { --depth_; }
+    // A nesting level other than a rule (a split or comp part, a function
+    // call, an attr evaluated for another): counted with the rules against
+    // DeriveOptions::maxDepth; `name` names the rule, function or attr.
+    void EnterLevel(const FileLoc &loc, const std::string &name);
+    void LeaveLevel() { --depth_; }
+    // Fails when the derivation has used its stack (base::kDerivationStack):
+    // at every level, so that no nesting the limits allow overflows it.
+    void CheckStack(const FileLoc &loc, const std::string &name) const {
+        if (base::StackPosition() < stackFloor_) StackExhausted(loc, name);
+    }
+    // Where the derivation's stack ends (base::StackFloor), set as it starts.
+    void SetStackFloor(uintptr_t floor) { stackFloor_ = floor; }
     uint64_t shapeSeed() const { return shapeSeed_; }
 
     // Where print() used as a function writes (the derivation's; null in the
@@ -280,6 +301,7 @@ class Evaluator {
     Value FileFunction(const CExpr &e, Shape &s, const Frame &f);
     Value ShapeAttr(ShapeAttrId id, const Shape &s);
     void EvaluateAttr(int32_t slot);
+    [[noreturn]] void StackExhausted(const FileLoc &loc, const std::string &name) const;
 
     const Program &prog_;
     const DeriveOptions &opt_;
@@ -288,6 +310,7 @@ class Evaluator {
     uint64_t shapeSeed_ = 0;
     AttrTable *attrs_ = nullptr;
     int depth_ = 0;
+    uintptr_t stackFloor_ = 0;
 };
 
 // ---------------------------------------------------------------------------

@@ -214,6 +214,30 @@ TEST(Sampler, HopelessEvidenceStopsWithAReason) {
     EXPECT_NE(run.stopReason.find("fewer than 1 in 10000"), std::string::npos) << run.stopReason;
 }
 
+// Rules that always fail stop after the first chunks, not 100,000 attempts,
+// with the first failure as the reason; the same for any thread count.
+TEST(Sampler, AlwaysFailingRulesGiveUpEarly) {
+    eval::Program p = FromSource("A --> A\n");
+    std::string one, two;
+    SampleRun a = Sample(p, 10, 1, 1, {}, &one);
+    SampleRun b = Sample(p, 10, 2, 1, {}, &two);
+    EXPECT_TRUE(a.hopeless);
+    EXPECT_EQ(a.aggregate.accepted, 0);
+    EXPECT_EQ(a.attempts, 104);  // 13 chunks of 8: the first past 100
+    EXPECT_EQ(a.stopReason,
+              "the first 104 attempts all failed: test.cga:1:1: error: derivation nested deeper "
+              "than 1024 levels of rules, parts, calls and attrs (runaway recursion in 'A'?)");
+    EXPECT_EQ(b.attempts, a.attempts);
+    EXPECT_EQ(b.stopReason, a.stopReason);
+    EXPECT_EQ(one, two);
+    // One success among the first attempts is enough to go on (fixed seed).
+    eval::Program q = FromSource("attr z = 90%: 0 else: 1\nLot --> s(1 / z, 1, 1) X.\n");
+    SampleRun c = Sample(q, 20, 1);
+    EXPECT_FALSE(c.hopeless) << c.stopReason;
+    EXPECT_EQ(c.aggregate.accepted, 20);
+    EXPECT_GT(c.aggregate.failed, 100);
+}
+
 TEST(Sampler, EvidenceErrorsNameTheirColumn) {
     eval::Program p = FromSource("attr h = 1\nLot --> X.\n");
     base::DiagnosticSink sink;
