@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "core/geom/polygon.h"
+#include "core/geom/roof.h"
 
 namespace coniectura::geom {
 
@@ -521,6 +522,8 @@ OffsetResult OffsetPolygon(const PolygonWithHoles2 &p, double distance) {
         return r;
     }
     if (!CheckRegion(p, r.error)) return r;
+    if (distance != 0) r.error = SkeletonSizeError(EdgeCount(p));
+    if (!r.error.empty()) return r;
     try {
         if (distance < 0) {
             ShrinkRegion(p, -distance, r);
@@ -557,6 +560,8 @@ SetbackResult SetbackPolygon(const PolygonWithHoles2 &p, const std::vector<doubl
         r.remainder = HoleFreePieces(p);
         return r;
     }
+    r.error = SkeletonSizeError(n);
+    if (!r.error.empty()) return r;
     // Edges set back move by depth - d on the way out, so that the skeleton's offset at
     // `depth` puts them d inside; the others move out past `depth` and never come in.
     const double beyond = depth * 1.001 + 1e-9;

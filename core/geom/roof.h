@@ -32,6 +32,20 @@
 
 namespace coniectura::geom {
 
+// The most vertices (holes included) a polygon given to a straight skeleton
+// may have: roofHip, offset and setback. CGAL's skeleton costs about the
+// square of them (a 2,000-vertex star took minutes); more is an error naming
+// the count, never an operation without end.
+inline constexpr size_t kMaxSkeletonVertices = 1000;
+
+// The error for a polygon of `n` vertices, or "" when n is within the cap.
+inline std::string SkeletonSizeError(size_t n) {
+    if (n <= kMaxSkeletonVertices) return "";
+    return "the polygon has " + std::to_string(n) + " vertices, more than the " +
+           std::to_string(kMaxSkeletonVertices) +
+           " a straight skeleton takes (its cost grows with their square)";
+}
+
 struct RoofResult {
     std::vector<std::vector<glm::dvec3>> faces;  // world coordinates, see above
     std::vector<std::string> tags;               // one per face

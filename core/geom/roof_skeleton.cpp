@@ -77,6 +77,10 @@ bool ReadFace(Skeleton::Face_const_handle f, const std::map<std::pair<double, do
 
 StraightSkeleton InteriorStraightSkeleton(const std::vector<glm::dvec2> &polygon) {
     StraightSkeleton out;
+    if (std::string e = SkeletonSizeError(polygon.size()); !e.empty()) {
+        out.error = "straight skeleton: " + e;
+        return out;
+    }
     if (CheckSimplePolygon2D(polygon) != PolygonStatus::Ok) {
         out.error = "straight skeleton: the polygon is not simple";
         return out;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/geom/polygon.h"
 
 namespace coniectura::geom {
@@ -27,6 +29,21 @@ Loop2 LShape() {
 Loop2 Reversed(Loop2 l) {
     std::reverse(l.begin(), l.end());
     return l;
+}
+
+TEST(OffsetPolygon, RegionsPastTheSkeletonVertexCapAreErrors) {
+    Loop2 circle;
+    for (int i = 0; i < 1001; ++i) {
+        double a = 2 * 3.14159265358979323846 * i / 1001;
+        circle.emplace_back(10 * std::cos(a), 10 * std::sin(a));
+    }
+    const std::string error =
+        "the polygon has 1001 vertices, more than the 1000 a straight skeleton takes (its cost "
+        "grows with their square)";
+    EXPECT_EQ(OffsetPolygon({circle, {}}, -1).error, error);
+    EXPECT_EQ(OffsetPolygon({circle, {}}, 1).error, error);
+    EXPECT_EQ(OffsetPolygon({circle, {}}, 0).error, "");  // no skeleton
+    EXPECT_EQ(SetbackPolygon({circle, {}}, std::vector<double>(1001, 1.0)).error, error);
 }
 
 TEST(OffsetPolygon, ShrinksARectangleIntoInsideAndOneBorderStripPerEdge) {

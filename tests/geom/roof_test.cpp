@@ -188,6 +188,21 @@ void ExpectClosedSurface(const Poly3 &footprint, const std::vector<Poly3> &top, 
 
 // --- Hip -------------------------------------------------------------------------------
 
+// A footprint past the skeleton's vertex cap is an error naming the count,
+// never minutes of CGAL (a 2,000-vertex star).
+TEST(RoofHip, FootprintsPastTheVertexCapAreErrors) {
+    Poly2 star;
+    for (int i = 0; i < 2000; ++i) {
+        double a = 2 * std::numbers::pi * i / 2000, r = i % 2 ? 6 : 10;
+        star.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+    RoofResult r = RoofHip(Lot(star), 30);
+    EXPECT_TRUE(r.faces.empty());
+    EXPECT_EQ(r.error,
+              "roofHip: straight skeleton: the polygon has 2000 vertices, more than the 1000 a "
+              "straight skeleton takes (its cost grows with their square)");
+}
+
 TEST(RoofHip, Rectangle10x6At45) {
     Poly3 fp = Lot(Rect(10, 6));
     RoofResult r = RoofHip(fp, 45);
