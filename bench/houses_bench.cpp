@@ -34,11 +34,12 @@ enum class Output { Files, Meshes, Layout };
 // X3D model and floor-plan PNG (512²) go to a scratch folder; with Meshes,
 // the 3D geometry is built in memory only; with Layout, only the plan (walls
 // included, their solids not).
-void Houses(benchmark::State &state, Output output) {
+void Houses(benchmark::State &state, Output output,
+            const char *rules = "rules/conimbriga/domus.cga") {
     const bool write = output == Output::Files;
     const int64_t n = state.range(0);
     const int threads = static_cast<int>(state.range(1));
-    eval::Program program = bench::Load("rules/conimbriga/domus.cga");
+    eval::Program program = bench::Load(rules);
     eval::InitialShape lot = Lot(40, 60);
     std::filesystem::path dir = std::filesystem::temp_directory_path() / "coniectura_houses_bench";
     std::filesystem::create_directories(dir);
@@ -46,7 +47,7 @@ void Houses(benchmark::State &state, Output output) {
     tbb::enumerable_thread_specific<eval::Interpreter> interpreters(
         [&] { return eval::Interpreter(program); });
     tbb::enumerable_thread_specific<render::PlanTextCache> textCaches;
-    std::atomic<int64_t> houses{0}, rooms{0}, failed{0};
+    std::atomic<int64_t> houses{0}, rooms{0}, failed{0}, implausible{0}, violations{0};
     uint64_t round = 0;
     for (auto _ : state) {
         tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
@@ -69,6 +70,11 @@ void Houses(benchmark::State &state, Output output) {
             }
             ++houses;
             rooms += static_cast<int64_t>(r.plans[0].rooms.size());
+            // Issue 16's done-when over every house: no plausibility check fails.
+            for (const eval::ReportValue &v : r.reports) {
+                if (v.key == "house.implausible" && std::get<double>(v.value) > 0) ++implausible;
+            }
+            violations += static_cast<int64_t>(r.violations.size());
         });
         ++round;
     }
@@ -76,6 +82,8 @@ void Houses(benchmark::State &state, Output output) {
     if (failed > 0) state.SkipWithError("a house failed");
     state.counters["houses/s"] =
         benchmark::Counter(static_cast<double>(houses), benchmark::Counter::kIsRate);
+    state.counters["implausible"] = static_cast<double>(implausible);
+    state.counters["violations"] = static_cast<double>(violations);
     state.counters["rooms/house"] =
         static_cast<double>(rooms) / static_cast<double>(std::max<int64_t>(houses, 1));
 }
@@ -88,6 +96,9 @@ void BM_HousesInMemory(benchmark::State &s) {
 }
 void BM_HousesLayoutOnly(benchmark::State &s) {
     Houses(s, Output::Layout);
+}
+void BM_SkeletonsLayoutOnly(benchmark::State &s) {
+    Houses(s, Output::Layout, "rules/conimbriga/house_of_the_skeletons.cga");
 }
 
 }  // namespace
@@ -106,4 +117,6 @@ BENCHMARK(BM_HousesLayoutOnly)
     ->ArgsProduct({{1000}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// The reconstruction, for its plausibility counters over 1,000 hypotheses.
+BENCHMARK(BM_SkeletonsLayoutOnly)->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace coniectura::eval::detail {
 
@@ -26,6 +27,16 @@ double Contact(const geom::PlanRoom &p, const geom::PlanRoom &q) {
     return len;
 }
 
+bool Hub(geom::RoomKind k) {
+    return k == geom::RoomKind::Court || k == geom::RoomKind::Circulation;
+}
+
+bool ReceptionAndService(const geom::PlanRoom &p, const geom::PlanRoom &q) {
+    using geom::RoomKind;
+    return (p.kind == RoomKind::Reception && q.kind == RoomKind::Service) ||
+           (q.kind == RoomKind::Reception && p.kind == RoomKind::Service);
+}
+
 }  // namespace
 
 void House::AddConnections(const Connections &declared) {
@@ -43,14 +54,20 @@ void House::Finish(Derivation &tree, const FileLoc &loc) {
     ResolveConnections(tree);
     geom::BuildWalls(plan);
     RecordOutcome(tree, loc);
+    CheckPlausibility(tree, loc);
     EmitLeaves(tree, loc);
     tree.res.plans.push_back(std::move(plan));
 }
 
-// Each connection becomes an opening between two rooms: among those its names
+// Each connection becomes an opening between two rooms, among those its names
 // stand for (below the declaring rule with that name on their path — the room
-// itself or a container — else anywhere in the house), the pair sharing the
-// longest wall; for the street, the room nearest the front.
+// itself or a container — else anywhere in the house); for the street, the
+// room nearest the front. A pair that would open a reception room into a
+// service room is left out unless the connection names both rooms
+// themselves. Of the rest: pairs whose shared wall takes the opening first,
+// then pairs where a name standing for a container found its court or
+// circulation room (atrium, peristyle, corridor: the container's way in),
+// then the longest shared wall.
 void House::ResolveConnections(Derivation &tree) {
     const std::vector<Node> &nodes = tree.nodes;
     const Program &prog = tree.prog;
@@ -74,6 +91,7 @@ void House::ResolveConnections(Derivation &tree) {
         std::vector<int> found = below(symbol, under);
         return found.empty() ? below(symbol, node) : found;
     };
+    auto own = [&](int room, int32_t symbol) { return nodes[roomNodes[room]].symbol == symbol; };
     for (const Connection &k : connections) {
         std::string declared = "connect(" + prog.symbols[k.a].name + ", " +
                                (k.b < 0 ? std::string("street") : prog.symbols[k.b].name) + ")";
@@ -92,16 +110,39 @@ void House::ResolveConnections(Derivation &tree) {
         pc.width = k.width;
         pc.height = k.height;
         pc.declared = declared;
-        pc.a = as[0];
-        pc.b = bs[0];
-        double best = -1;
+        const double needed = k.width + plan.wallThickness + 0.2;
+        std::tuple<bool, int, double> best{false, -1, -1.0};
+        bool found = false, refused = false;
         for (int ra : as) {
             for (int rb : bs) {
                 if (ra == rb) continue;
                 const geom::PlanRoom &room = plan.rooms[ra];
+                if (rb >= 0 && ReceptionAndService(room, plan.rooms[rb]) &&
+                    !(own(ra, k.a) && own(rb, k.b))) {
+                    refused = true;
+                    continue;
+                }
                 double len = rb < 0 ? room.max.y : Contact(room, plan.rooms[rb]);
-                if (len > best + kEps) best = len, pc.a = ra, pc.b = rb;
+                int hubs = (!own(ra, k.a) && Hub(room.kind)) +
+                           (rb >= 0 && !own(rb, k.b) && Hub(plan.rooms[rb].kind));
+                std::tuple<bool, int, double> score{rb < 0 || len + kEps >= needed, hubs, len};
+                if (!found || score > best) best = score, pc.a = ra, pc.b = rb, found = true;
             }
+        }
+        if (!found) {
+            if (refused) {
+                res.violations.push_back(
+                    {base::Severity::Warning, k.loc,
+                     declared + ": every room it could open into would route a reception "
+                                "room through a service room (name both rooms to allow it)"});
+            }
+            continue;
+        }
+        if (k.kind == geom::OpeningKind::Wide) {
+            // Up to a lintel 0.3 m below the lower ceiling.
+            double h = plan.rooms[pc.a].height;
+            if (pc.b >= 0) h = std::min(h, plan.rooms[pc.b].height);
+            pc.height = std::max(h - 0.3, 2.1);
         }
         plan.connections.push_back(std::move(pc));
     }
@@ -186,7 +227,8 @@ void House::EmitLeaves(Derivation &tree, const FileLoc &loc) const {
         glm::dvec3 z = glm::cross(x, y);
         for (const geom::WallOpening &o : seg.openings) {
             bool window = o.window >= 0;
-            if (!window && !o.exterior) continue;
+            // Street doors get a leaf; a shop's wide front stands open.
+            if (!window && (!o.exterior || o.kind == geom::OpeningKind::Wide)) continue;
             Shape leaf;
             double depth = window ? seg.thickness : 0.06;
             glm::dvec2 at = seg.a + dir * o.from;

@@ -29,6 +29,8 @@ class House {
     std::vector<int32_t> windowAssets;  // parallel to plan.windows
     std::vector<FileLoc> windowLocs;
     std::vector<base::Diagnostic> violations;
+    glm::dvec2 lot{0.0};   // the shape the house was laid out on (x, z), when it was sized
+    glm::dvec2 size{0.0};  // the house's own (x, z)
 
     // The connections declared above a pack, each once.
     void AddConnections(const Connections &declared);
@@ -39,6 +41,12 @@ class House {
   private:
     void ResolveConnections(Derivation &tree);
     void RecordOutcome(Derivation &tree, const FileLoc &loc) const;
+    // The plausibility checks (house_checks.cpp): rooms below their kind's
+    // minimum clear size or too elongated, reception rooms reached only
+    // through service rooms, unreachable rooms, a house larger than its lot
+    // — violations, and their counts as reports (house.implausible: all of
+    // them and the unmet connections). Returns that total.
+    int CheckPlausibility(Derivation &tree, const FileLoc &loc) const;
     void EmitLeaves(Derivation &tree, const FileLoc &loc) const;
 };
 

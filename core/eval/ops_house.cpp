@@ -39,10 +39,28 @@ Measured MeasureSize(const CItem &item, Shape &cur, MeasureEnv &env) {
 }
 
 // ---------------------------------------------------------------------------
-// room(sx, sz, height)
+// room(sx, sz, height [, kind [, minClear]])
+
+struct RoomArgs final : OpArgs {
+    geom::RoomKind kind = geom::RoomKind::Any;
+};
+
+std::shared_ptr<const OpArgs> CompileRoom(const OpCall &call, OpCompiler &, CItem &) {
+    auto args = std::make_shared<RoomArgs>();
+    if (call.params[3].keyword >= 0)
+        args->kind = static_cast<geom::RoomKind>(call.params[3].keyword);
+    return args;
+}
 
 void RunRoom(const CItem &item, Shape &cur, OpEnv &env) {
     double h = env.Num(item.args[2], cur, "room() height");
+    double minClear = -1;
+    if (item.args.size() > 3) {
+        minClear = env.Num(item.args[3], cur, "room() minimum clear size");
+        if (!(minClear >= 0) || !std::isfinite(minClear)) {
+            Fail(item.args[3].loc, "room(): the minimum clear size is a finite number >= 0");
+        }
+    }
     for (int i = 0; i < 2; ++i) {
         double v = env.Num(item.args[i], cur, "room() size");
         if (!(v >= 0) || !std::isfinite(v)) {
@@ -69,6 +87,8 @@ void RunRoom(const CItem &item, Shape &cur, OpEnv &env) {
     room.min = glm::dvec2(glm::dot(d, frame.axes[0]), glm::dot(d, frame.axes[2]));
     room.max = room.min + glm::dvec2(cur.scope.size.x, cur.scope.size.z);
     room.height = h;
+    room.kind = ArgsOf<RoomArgs>(item).kind;
+    room.minClear = minClear;
     cur.room = static_cast<int32_t>(house.plan.rooms.size());
     house.plan.rooms.push_back(std::move(room));
     house.roomNodes.push_back(env.ctx.node);
@@ -85,7 +105,7 @@ Measured MeasureRoom(const CItem &item, Shape &cur, MeasureEnv &env) {
 }
 
 // ---------------------------------------------------------------------------
-// connect(A, B|street [, door|passage|curtain] [, width, height])
+// connect(A, B|street [, door|passage|curtain|wide] [, width, height])
 
 struct ConnectArgs final : OpArgs {
     int32_t a = -1, b = -1;  // shape symbols; b = -1: the street
@@ -112,6 +132,11 @@ std::shared_ptr<const OpArgs> CompileConnect(const OpCall &call, OpCompiler &c, 
     if (call.params[2].keyword >= 0) {
         args->kind = static_cast<geom::OpeningKind>(call.params[2].keyword);
     }
+    if (args->kind == geom::OpeningKind::Wide && call.item.args.size() > 3) {
+        c.Error(call.item.args[3]->loc,
+                "connect(): a wide opening spans the shared wall; only door, passage and "
+                "curtain take a width and height");
+    }
     return args;
 }
 
@@ -121,7 +146,10 @@ void RunConnect(const CItem &item, Shape &cur, OpEnv &env) {
     k.a = args.a;
     k.b = args.b;
     k.kind = args.kind;
-    if (k.kind == geom::OpeningKind::Passage) k.width = 1.2, k.height = 2.4;
+    // A wide opening that finds its wall taken falls back to a passage's size.
+    if (k.kind == geom::OpeningKind::Passage || k.kind == geom::OpeningKind::Wide) {
+        k.width = 1.2, k.height = 2.4;
+    }
     if (item.args.size() == 2) {
         k.width = env.Num(item.args[0], cur, "connect() width");
         k.height = env.Num(item.args[1], cur, "connect() height");
@@ -262,7 +290,14 @@ void RunAlongEdges(const CItem &item, Shape &cur, OpEnv &env) {
 }
 
 constexpr ParamSpec kThreeExprs[] = {{ParamKind::Expr}, {ParamKind::Expr}, {ParamKind::Expr}};
-constexpr std::string_view kOpenings[] = {"door", "passage", "curtain"};
+constexpr std::string_view kRoomKinds[] = {"room",        "reception", "private", "service",
+                                           "circulation", "court",     "shop"};
+constexpr ParamSpec kRoomParams[] = {
+    {ParamKind::Expr},       {ParamKind::Expr},
+    {ParamKind::Expr},       {ParamKind::Keyword, true, "a room kind", kRoomKinds},
+    {ParamKind::Expr, true},
+};
+constexpr std::string_view kOpenings[] = {"door", "passage", "curtain", "wide"};
 constexpr ParamSpec kConnectParams[] = {
     {ParamKind::Name, false, "a shape name or 'street'"},
     {ParamKind::Name, false, "a shape name or 'street'"},
@@ -299,12 +334,12 @@ extern const OpSignature kSizeOp{"size",
                                  MeasureSize};
 extern const OpSignature kRoomOp{"room",
                                  3,
-                                 3,
+                                 5,
                                  BlockKind::None,
-                                 kThreeExprs,
-                                 "room(sx, sz, height)",
+                                 kRoomParams,
+                                 "room(sx, sz, height [, kind [, minClear]])",
                                  MeasureRole::States,
-                                 nullptr,
+                                 CompileRoom,
                                  RunRoom,
                                  MeasureRoom};
 extern const OpSignature kConnectOp{
@@ -313,7 +348,7 @@ extern const OpSignature kConnectOp{
     5,
     BlockKind::None,
     kConnectParams,
-    "connect(A, B|street [, door|passage|curtain] [, width, height])",
+    "connect(A, B|street [, door|passage|curtain|wide] [, width, height])",
     MeasureRole::Draws,
     CompileConnect,
     RunConnect};

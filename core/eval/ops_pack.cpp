@@ -67,7 +67,10 @@ std::shared_ptr<const OpArgs> CompilePack(const OpCall &call, OpCompiler &c, CIt
             {static_cast<int32_t>(item.bodies.size()), p.prefix == lang::SizePrefix::Floating});
         item.bodies.push_back(std::move(body));
     }
-    for (const char *key : {"house.rooms", "house.unmetConnections", "house.unreachableRooms"}) {
+    for (const char *key :
+         {"house.rooms", "house.unmetConnections", "house.unreachableRooms",
+          "house.undersizedRooms", "house.elongatedRooms", "house.receptionThroughService",
+          "house.overLot", "house.implausible"}) {
         c.ReportKey(key);
     }
     return args;
@@ -166,6 +169,13 @@ void LayOut(const CItem &item, const PackArgs &args, Shape &cur, OpEnv &env, Pac
         // A house smaller than its lot stands at the lot's front (the street),
         // centred across it.
         glm::dvec3 spare = glm::max(given - cur.scope.size, glm::dvec3(0.0));
+        // The lot is the initial shape, whatever a rule did to the scope before
+        // (`s(24, 0, 39.4)` on a 15 × 20 lot still does not fit it).
+        const Scope &lot = tree.initialScope;
+        if (tree.house) {
+            tree.house->lot = glm::dvec2(lot.size.x, lot.size.z);
+            tree.house->size = glm::dvec2(cur.scope.size.x, cur.scope.size.z);
+        }
         cur.scope.origin += cur.scope.axes[2] * spare.z + cur.scope.axes[0] * (spare.x / 2);
     }
     if (tree.house && run.flat == 1 && cur.room < 0) {  // a container of rooms, not in a room

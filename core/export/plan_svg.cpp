@@ -190,6 +190,7 @@ void AppendOpenings(std::string &svg, const geom::FloorPlan &plan, const View &v
             const char *kind = window                                  ? "window"
                                : op.kind == geom::OpeningKind::Passage ? "passage"
                                : op.kind == geom::OpeningKind::Curtain ? "curtain"
+                               : op.kind == geom::OpeningKind::Wide    ? "wide"
                                                                        : "door";
             svg += "<g class=\"opening " + std::string(kind) + "\" data-wall=\"" +
                    std::to_string(i) + "\"";

@@ -25,6 +25,20 @@ const char *OpeningKindName(OpeningKind k) {
     case OpeningKind::Door: return "door";
     case OpeningKind::Passage: return "passage";
     case OpeningKind::Curtain: return "curtain";
+    case OpeningKind::Wide: return "wide";
+    }
+    return "unknown";
+}
+
+const char *RoomKindName(RoomKind k) {
+    switch (k) {
+    case RoomKind::Any: return "room";
+    case RoomKind::Reception: return "reception";
+    case RoomKind::Private: return "private";
+    case RoomKind::Service: return "service";
+    case RoomKind::Circulation: return "circulation";
+    case RoomKind::Court: return "court";
+    case RoomKind::Shop: return "shop";
     }
     return "unknown";
 }
@@ -310,7 +324,10 @@ bool CutConnection(FloorPlan &plan, double frontV, int index) {
     o.kind = c.kind;
     o.connection = index;
     o.exterior = street;
-    if (!Cut(w, o, c.width)) return false;
+    double width = c.kind == OpeningKind::Wide && w.openings.empty()
+                       ? Length(w) - 2 * (EndMargin(w) + kWidePier)
+                       : c.width;
+    if (!Cut(w, o, width)) return false;
     c.met = true;
     c.wall = wi;
     return true;
@@ -410,6 +427,11 @@ void BuildWalls(FloorPlan &plan) {
 }
 
 std::vector<int> UnreachableRooms(const FloorPlan &plan, double minWidth, double minHeight) {
+    return UnreachableRooms(plan, std::vector<bool>(plan.rooms.size(), false), minWidth, minHeight);
+}
+
+std::vector<int> UnreachableRooms(const FloorPlan &plan, const std::vector<bool> &closed,
+                                  double minWidth, double minHeight) {
     const int n = static_cast<int>(plan.rooms.size());
     std::vector<std::vector<int>> next(n);
     std::vector<int> queue;
@@ -427,12 +449,14 @@ std::vector<int> UnreachableRooms(const FloorPlan &plan, double minWidth, double
             queue.push_back(c.a);
         }
     }
-    for (size_t head = 0; head < queue.size(); ++head)
+    for (size_t head = 0; head < queue.size(); ++head) {
+        if (queue[head] < static_cast<int>(closed.size()) && closed[queue[head]]) continue;
         for (int r : next[queue[head]])
             if (!reached[r]) {
                 reached[r] = true;
                 queue.push_back(r);
             }
+    }
     std::vector<int> unreachable;
     for (int r = 0; r < n; ++r)
         if (!reached[r]) unreachable.push_back(r);

@@ -17,9 +17,20 @@
 
 namespace coniectura::geom {
 
-enum class OpeningKind : uint8_t { Door, Passage, Curtain };
+// Wide: an opening over the whole shared wall but a pier at each end (a
+// tablinum, an ala, a shop front); its width is found by BuildWalls.
+enum class OpeningKind : uint8_t { Door, Passage, Curtain, Wide };
 
-const char *OpeningKindName(OpeningKind k);  // "door", "passage", "curtain" ("unknown")
+// "door", "passage", "curtain", "wide" ("unknown")
+const char *OpeningKindName(OpeningKind k);
+
+// What a room is for, as the rules declare it (room(…, kind)): the layout
+// never routes a reception room through a service room, and each kind has a
+// minimum clear size and a largest aspect ratio (house plausibility checks).
+enum class RoomKind : uint8_t { Any, Reception, Private, Service, Circulation, Court, Shop };
+
+// "room", "reception", "private", "service", "circulation", "court", "shop" ("unknown")
+const char *RoomKindName(RoomKind k);
 
 // Where plan coordinates sit in the world: world = origin + axes * (u, h, v),
 // h being the height above the floor.
@@ -37,6 +48,8 @@ struct PlanRoom {
     std::string label;              // its rule name ("Atrium")
     glm::dvec2 min{0.0}, max{0.0};  // the rectangle, u and v
     double height = 0.0;            // height of the walls around it
+    RoomKind kind = RoomKind::Any;
+    double minClear = -1;  // metres, the rules' own minimum clear size (< 0: the kind's)
 };
 
 // A container of the layout (a pack on the house's plane): rooms and
@@ -91,6 +104,8 @@ struct WallSegment {
     double extendA = 0.0, extendB = 0.0;
 };
 
+inline constexpr double kWidePier = 0.2;  // metres, see BuildWalls
+
 struct FloorPlan {
     PlanFrame frame;
     double wallThickness = 0.45;
@@ -107,7 +122,9 @@ struct FloorPlan {
 // rooms. Then cuts, for each connection, an opening in the middle of the
 // longest segment the two rooms share (for the street: the room's longest
 // outside segment, preferring the front, v = max side); a connection with no
-// shared segment long enough keeps met = false. Windows go in the middle of
+// shared segment long enough keeps met = false. A wide opening spans the
+// segment but kWidePier (0.2 m) more than other openings keep at each end;
+// its width is ignored. Windows go in the middle of
 // the longest outside segment on their side. Rooms must not overlap.
 //
 // Details: coordinates within 1e-9 m are one coordinate (snapped once, see
@@ -152,5 +169,11 @@ std::vector<std::vector<glm::dvec3>> WallFaces(const FloorPlan &plan, int wall);
 // the street doors themselves must be that large too. Indices ascending.
 std::vector<int> UnreachableRooms(const FloorPlan &plan, double minWidth = 0.8,
                                   double minHeight = 2.0);
+
+// The same, where the rooms marked `closed` (parallel to plan.rooms) can be
+// entered but not passed through: rooms reached only through a closed room
+// count as unreachable (a reception room whose only way in is a kitchen).
+std::vector<int> UnreachableRooms(const FloorPlan &plan, const std::vector<bool> &closed,
+                                  double minWidth = 0.8, double minHeight = 2.0);
 
 }  // namespace coniectura::geom

@@ -20,7 +20,7 @@ using testing::Lot;
 using testing::Mass;
 
 constexpr double kEps = 1e-9;
-constexpr int kSeeds = 150;
+constexpr int kSeeds = 1000;  // issue 16: over 1,000 hypotheses of each shipped house
 
 Program Load(const std::string &relative) {
     base::DiagnosticSink sink;
@@ -80,7 +80,19 @@ void CheckPlan(const geom::FloorPlan &plan, uint64_t seed) {
             EXPECT_LT(OverlapArea(r, plan.rooms[j]), 1e-9) << r.key << " / " << plan.rooms[j].key;
         }
     }
-    EXPECT_NEAR(area, (house.max.x - house.min.x) * (house.max.y - house.min.y), 1e-6);
+    // The house's own parts may be narrower than it (the domus' atrium area,
+    // centred on the wider peristyle area): the rooms fill them.
+    double filled = 0;
+    for (const geom::PlanContainer &c : plan.containers) {
+        std::string_view key = c.key;
+        if (!key.starts_with(house.key + "/") ||
+            key.find('/', house.key.size() + 1) != std::string_view::npos) {
+            continue;
+        }
+        filled += (c.max.x - c.min.x) * (c.max.y - c.min.y);
+    }
+    if (filled == 0) filled = (house.max.x - house.min.x) * (house.max.y - house.min.y);
+    EXPECT_NEAR(area, filled, 1e-6);
 
     // Containers contain their parts: every room and container lies inside
     // each container whose key is a prefix of its own.
@@ -153,6 +165,27 @@ double Report(const DeriveResult &r, const std::string &key) {
     return -1;
 }
 
+// The done-when of issue 16 on one hypothesis: every connection met, every
+// room reachable, no reception room reached only through a service room, no
+// room below its kind's clear size or too elongated, the house on its lot.
+void CheckPlausible(const DeriveResult &r) {
+    for (const char *key :
+         {"house.unmetConnections", "house.unreachableRooms", "house.receptionThroughService",
+          "house.undersizedRooms", "house.elongatedRooms", "house.overLot", "house.implausible"}) {
+        EXPECT_EQ(Report(r, key), 0) << key;
+    }
+    const geom::FloorPlan &plan = r.plans[0];
+    for (const geom::PlanConnection &c : plan.connections) {
+        EXPECT_TRUE(c.met) << c.declared;
+        if (c.b < 0) continue;
+        EXPECT_FALSE((plan.rooms[c.a].kind == geom::RoomKind::Reception &&
+                      plan.rooms[c.b].kind == geom::RoomKind::Service) ||
+                     (plan.rooms[c.b].kind == geom::RoomKind::Reception &&
+                      plan.rooms[c.a].kind == geom::RoomKind::Service))
+            << c.declared << ": " << plan.rooms[c.a].key << " / " << plan.rooms[c.b].key;
+    }
+}
+
 // Vitruvius VI.3 in brackets of Roman feet, written out again here so the
 // rule library is checked against an independent reading of the table.
 double AlaWidth(double L) {
@@ -179,8 +212,7 @@ TEST(HouseLayout, DomusKeepsEveryInvariantOnEveryHypothesis) {
         EXPECT_NEAR(plan.containers[0].max.y, 60, kEps);
         EXPECT_NEAR(plan.containers[0].min.x + plan.containers[0].max.x, 40, kEps);
         EXPECT_TRUE(r.violations.empty()) << r.violations[0].ToString();
-        EXPECT_EQ(Report(r, "house.unmetConnections"), 0);
-        EXPECT_EQ(Report(r, "house.unreachableRooms"), 0);
+        CheckPlausible(r);
         EXPECT_EQ(Report(r, "house.rooms"), static_cast<double>(plan.rooms.size()));
 
         // Vitruvian proportions, exactly where the rules do not override them.
@@ -280,19 +312,26 @@ TEST(HouseLayout, ExplicitDimensionsOverrideVitruvius) {
     }
 }
 
-// The shuffled wings put the ala in different places.
+// The shuffled service wing puts the latrina in different places; the alae
+// stay at the tablinum's end of the atrium.
 TEST(HouseLayout, PermutationsVaryAcrossHypotheses) {
     Program p = Load("rules/conimbriga/domus.cga");
-    std::set<long> alaPositions;
+    std::set<long> latrinaPositions;
     for (uint64_t seed = 0; seed < 40; ++seed) {
         DeriveResult r = Derive(p, seed);
         ASSERT_TRUE(r.ok);
-        const geom::PlanRoom *ala = Room(r.plans[0], "Ala");
+        const geom::PlanRoom *latrina = Room(r.plans[0], "Latrina");
+        const geom::PlanRoom *peristyle = Room(r.plans[0], "Peristyle");
+        latrinaPositions.insert(std::lround((latrina->min.y - peristyle->min.y) /
+                                            (peristyle->max.y - peristyle->min.y) * 4));
         const geom::PlanRoom *atrium = Room(r.plans[0], "Atrium");
-        alaPositions.insert(
-            std::lround((ala->min.y - atrium->min.y) / (atrium->max.y - atrium->min.y) * 4));
+        for (const geom::PlanRoom &room : r.plans[0].rooms) {
+            if (room.label == "Ala") {
+                EXPECT_NEAR(room.min.y, atrium->min.y, kEps) << seed;
+            }
+        }
     }
-    EXPECT_GE(alaPositions.size(), 2u);
+    EXPECT_GE(latrinaPositions.size(), 2u);
 }
 
 // The measure pass sees the very choices the derivation then makes: a part
@@ -362,6 +401,7 @@ TEST(HouseLayout, SkeletonsKeepTheKnownPlanAndVaryTheFacade) {
         const geom::FloorPlan &plan = r.plans[0];
         CheckPlan(plan, seed);
         EXPECT_TRUE(r.violations.empty()) << r.violations[0].ToString();
+        CheckPlausible(r);
         const geom::PlanContainer &house = plan.containers[0];
         EXPECT_NEAR(house.max.x - house.min.x, 24.0, kEps);
         EXPECT_NEAR(house.max.y - house.min.y, 39.4, kEps);
@@ -402,6 +442,214 @@ TEST(HouseLayout, SkeletonsKeepTheKnownPlanAndVaryTheFacade) {
         shopCounts.insert(shops);
     }
     EXPECT_EQ(shopCounts, (std::set<int>{2, 3, 4}));
+}
+
+// ---------------------------------------------------------------------------
+// Circulation and plausibility (issue 16)
+
+DeriveResult DeriveSmall(const Program &p, double w = 30, double d = 30) {
+    Interpreter interp(p);
+    DeriveOptions o;
+    o.seed = 1;
+    return interp.Derive({Lot(w, d)}, o);
+}
+
+int RoomIndex(const geom::FloorPlan &plan, const std::string &label) {
+    for (size_t i = 0; i < plan.rooms.size(); ++i) {
+        if (plan.rooms[i].label == label) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "no room " << label;
+    return -1;
+}
+
+const geom::PlanConnection &Declared(const geom::FloorPlan &plan, const std::string &declared) {
+    for (const geom::PlanConnection &c : plan.connections) {
+        if (c.declared == declared) return c;
+    }
+    ADD_FAILURE() << "no connection " << declared;
+    return plan.connections[0];
+}
+
+const geom::WallOpening &OpeningOf(const geom::FloorPlan &plan, const geom::PlanConnection &c) {
+    const std::vector<geom::WallOpening> &on = plan.walls[c.wall].openings;
+    auto it = std::find_if(on.begin(), on.end(), [&](const geom::WallOpening &o) {
+        return &plan.connections[o.connection] == &c;
+    });
+    EXPECT_NE(it, on.end());
+    return *it;
+}
+
+// A dining room over a kitchen (4 m of wall) and a court (2 m): a connection
+// to their container opens onto the court, never into the kitchen.
+constexpr const char *kKitchenHouse = R"(
+Lot --> connect(Hall, street, door) connect(Hall, Court, passage) H
+H --> pack(z, ordered) { Back | Front }
+Back --> pack(x, ordered) { Kitchen | Court }
+Front --> pack(x, ordered) { Dining | Hall }
+Hall --> room(3, 4, 3, circulation)
+Kitchen --> room(4, 5, 3, service) connect(Kitchen, Court, door)
+Court --> room(5, 5, 3, court)
+)";
+
+// The kitchen house with the dining room connected to `to`.
+DeriveResult KitchenHouse(const std::string &to) {
+    Program p =
+        Compile(std::string(kKitchenHouse) +
+                "Dining --> room(6, 4, 3, reception) connect(Dining, " + to + ", curtain)\n");
+    DeriveResult r = DeriveSmall(p);
+    EXPECT_TRUE(r.ok) << r.failure.ToString();
+    return r;
+}
+
+TEST(HouseCirculation, AContainerConnectionOpensOntoItsCourtNotIntoAServiceRoom) {
+    DeriveResult r = KitchenHouse("Back");
+    ASSERT_EQ(r.plans.size(), 1u);
+    const geom::FloorPlan &plan = r.plans[0];
+    const geom::PlanConnection &c = Declared(plan, "connect(Dining, Back)");
+    EXPECT_EQ(c.a, RoomIndex(plan, "Dining"));
+    EXPECT_EQ(c.b, RoomIndex(plan, "Court"));
+    EXPECT_TRUE(c.met);
+    EXPECT_TRUE(r.violations.empty()) << r.violations[0].ToString();
+    EXPECT_EQ(Report(r, "house.receptionThroughService"), 0);
+    EXPECT_EQ(Report(r, "house.implausible"), 0);
+}
+
+// Naming both rooms is the rules saying so: the opening is cut, and the
+// check still counts the dining room reached only through the kitchen.
+TEST(HouseCirculation, NamingBothRoomsAllowsAServiceRouteThatTheCheckCounts) {
+    DeriveResult r = KitchenHouse("Kitchen");
+    ASSERT_EQ(r.plans.size(), 1u);
+    const geom::FloorPlan &plan = r.plans[0];
+    const geom::PlanConnection &c = Declared(plan, "connect(Dining, Kitchen)");
+    EXPECT_EQ(c.b, RoomIndex(plan, "Kitchen"));
+    EXPECT_TRUE(c.met);
+    EXPECT_EQ(Report(r, "house.receptionThroughService"), 1);
+    EXPECT_EQ(Report(r, "house.unreachableRooms"), 0);
+    EXPECT_EQ(Report(r, "house.implausible"), 1);
+    ASSERT_EQ(r.violations.size(), 1u);
+    EXPECT_EQ(r.violations[0].message,
+              "reception room 'Dining' is reached only through a service room");
+}
+
+// A container holding only service rooms: no opening, a violation.
+TEST(HouseCirculation, AReceptionRoomWithOnlyServiceRoomsToOpenIntoIsAViolation) {
+    Program p = Compile(R"(
+Lot --> connect(Hall, street, door) H
+H --> pack(z, ordered) { Back | Front }
+Back --> pack(x, ordered) { Kitchen | Store }
+Front --> pack(x, ordered) { Dining | Hall }
+Hall --> room(3, 4, 3, circulation) connect(Hall, Store, door)
+Kitchen --> room(4, 4, 3, service) connect(Kitchen, Store, door)
+Store --> room(5, 4, 3, service)
+Dining --> room(6, 4, 3, reception) connect(Dining, Back, curtain)
+)");
+    DeriveResult r = DeriveSmall(p);
+    ASSERT_TRUE(r.ok) << r.failure.ToString();
+    ASSERT_FALSE(r.violations.empty());
+    EXPECT_EQ(r.violations[0].message,
+              "connect(Dining, Back): every room it could open into would route a reception "
+              "room through a service room (name both rooms to allow it)");
+    EXPECT_EQ(r.violations[0].loc.line, 9);
+    EXPECT_EQ(Report(r, "house.unreachableRooms"), 1);
+}
+
+// A wide opening spans the shared wall but for its piers (0.1 m + half the
+// wall, then 0.2 m, at each end), up to 0.3 m below the lower room's walls;
+// a wide street opening likewise spans the shop's front.
+TEST(HouseCirculation, WideOpeningsSpanTheWallButForPiers) {
+    Program p = Compile(R"(
+attr wallThickness = 0.5
+Lot --> connect(Shop, street, wide) connect(Shop, Tablinum, wide) H
+H --> pack(z, ordered) { Tablinum | Shop }
+Tablinum --> room(4, 4, 3.5, reception)
+Shop --> room(4, 5, 4.2, shop)
+)");
+    DeriveResult r = DeriveSmall(p);
+    ASSERT_TRUE(r.ok) << r.failure.ToString();
+    const geom::FloorPlan &plan = r.plans[0];
+    const geom::WallOpening &inner = OpeningOf(plan, Declared(plan, "connect(Shop, Tablinum)"));
+    EXPECT_NEAR(inner.to - inner.from, 4 - 2 * (0.25 + 0.1 + 0.2), kEps);
+    EXPECT_NEAR(inner.top, 3.5 - 0.3, kEps);
+    EXPECT_EQ(inner.kind, geom::OpeningKind::Wide);
+    const geom::WallOpening &street = OpeningOf(plan, Declared(plan, "connect(Shop, street)"));
+    EXPECT_NEAR(street.to - street.from, 2.9, kEps);
+    EXPECT_NEAR(street.top, 4.2 - 0.3, kEps);
+    EXPECT_TRUE(street.exterior);
+    EXPECT_TRUE(r.violations.empty()) << r.violations[0].ToString();
+}
+
+// A 1.2 m kitchen and a shop nine metres wide and 2.6 m deep are recorded;
+// a room's own minimum (a latrina's metre) replaces its kind's.
+TEST(HousePlausibility, RoomsBelowTheirKindsSizeOrTooElongatedAreViolations) {
+    Program p = Compile(R"(
+Lot --> connect(Hall, street, door) connect(Hall, Kitchen, door) connect(Hall, Latrina, door) H
+H --> pack(x, ordered) { Kitchen | Hall | Latrina }
+Hall --> room(3, 4, 3, circulation)
+Kitchen --> room(1.2, 4, 3, service)
+Latrina --> room(1.2, 4, 3, service, 0.7)
+)");
+    Program shop = Compile(R"(
+Lot --> Shop
+Shop --> pack(x) { A }
+A --> room(9, 2.6, 3, shop) connect(A, street, wide)
+)");
+    DeriveResult r = DeriveSmall(p);
+    ASSERT_TRUE(r.ok) << r.failure.ToString();
+    EXPECT_EQ(Report(r, "house.undersizedRooms"), 1);
+    EXPECT_EQ(Report(r, "house.elongatedRooms"), 0);
+    ASSERT_EQ(r.violations.size(), 1u);
+    EXPECT_EQ(r.violations[0].message,
+              "room 'Kitchen' (service, 1.20 × 4.00 m) is 0.75 m wide inside its walls, less "
+              "than the 1.80 m its kind needs");
+    DeriveResult s = DeriveSmall(shop);
+    ASSERT_TRUE(s.ok) << s.failure.ToString();
+    EXPECT_EQ(Report(s, "house.undersizedRooms"), 1);
+    EXPECT_EQ(Report(s, "house.elongatedRooms"), 1);
+    EXPECT_EQ(Report(s, "house.implausible"), 2);
+    ASSERT_EQ(s.violations.size(), 2u);
+    EXPECT_EQ(s.violations[1].message,
+              "room 'A' (shop, 9.00 × 2.60 m) is 3.46 times as long as wide, more than 3.00 "
+              "for its kind");
+}
+
+// `--lot 15x20` under a 20-odd metre domus is no longer accepted silently.
+TEST(HousePlausibility, AHouseLargerThanItsLotIsAViolation) {
+    Program p = Load("rules/conimbriga/domus.cga");
+    DeriveResult r = DeriveSmall(p, 15, 20);
+    ASSERT_TRUE(r.ok) << r.failure.ToString();
+    EXPECT_EQ(Report(r, "house.overLot"), 1);
+    ASSERT_FALSE(r.violations.empty());
+    EXPECT_NE(r.violations.back().message.find(") is larger than its lot (15.00 × 20.00 m)"),
+              std::string::npos)
+        << r.violations.back().message;
+    Program skeletons = Load("rules/conimbriga/house_of_the_skeletons.cga");
+    DeriveResult k = DeriveSmall(skeletons, 15, 20);
+    ASSERT_TRUE(k.ok) << k.failure.ToString();
+    EXPECT_EQ(Report(k, "house.overLot"), 1);
+    EXPECT_EQ(Report(DeriveSmall(skeletons, 30, 45), "house.overLot"), 0);
+}
+
+// The wings are wingW deep: `--set wingW=…` changes the plan (it used to be
+// swallowed by the width the peristyle area needs).
+TEST(HousePlausibility, WingDepthChangesThePlan) {
+    Program p = Load("rules/conimbriga/domus.cga");
+    for (double wing : {3.4, 3.9, 5.0}) {
+        Interpreter interp(p);
+        DeriveOptions o;
+        o.seed = 3;
+        AttrOverride set;
+        set.slot = p.attrByName.at("wingW");
+        set.expr.literal = wing;
+        o.overrides.push_back(set);
+        DeriveResult r = interp.Derive({Lot(40, 60)}, o);
+        ASSERT_TRUE(r.ok) << r.failure.ToString();
+        for (const geom::PlanRoom &room : r.plans[0].rooms) {
+            if (room.label == "Ala" || room.label == "Cubiculum") {
+                EXPECT_NEAR(room.max.x - room.min.x, wing, kEps) << room.key;
+            }
+        }
+        CheckPlausible(r);
+    }
 }
 
 }  // namespace

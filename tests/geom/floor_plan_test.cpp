@@ -88,6 +88,10 @@ TEST(FloorPlan, OpeningKindNames) {
     EXPECT_STREQ(OpeningKindName(OpeningKind::Door), "door");
     EXPECT_STREQ(OpeningKindName(OpeningKind::Passage), "passage");
     EXPECT_STREQ(OpeningKindName(OpeningKind::Curtain), "curtain");
+    EXPECT_STREQ(OpeningKindName(OpeningKind::Wide), "wide");
+    EXPECT_STREQ(RoomKindName(RoomKind::Any), "room");
+    EXPECT_STREQ(RoomKindName(RoomKind::Reception), "reception");
+    EXPECT_STREQ(RoomKindName(RoomKind::Shop), "shop");
 }
 
 TEST(FloorPlan, TwoRoomsSideBySideShareOneWall) {
