@@ -306,6 +306,26 @@ uint64_t FormVariant(const Shape &s, uint64_t symbolHash) {
 
 }  // namespace
 
+namespace {
+
+// The baked uv sets of a leaf's new vertices (from `first` on) into the mesh;
+// returns the sets written (Leaf::uvSets).
+uint16_t AppendUVs(const UVState &uv, uint32_t first, geom::Mesh &mesh) {
+    uint16_t sets = 0;
+    const size_t end = mesh.positions.size();
+    for (int i = 0; i < kUVSets; ++i) {
+        if (!uv.baked[i] || end == first) continue;
+        std::vector<glm::vec2> &out = mesh.uvs[i];
+        out.resize(first, glm::vec2(0.0f));
+        for (size_t v = first; v < end; ++v)
+            out.push_back(glm::vec2(uv.baked[i]->At(glm::dvec3(mesh.positions[v]))));
+        sets = static_cast<uint16_t>(sets | (1u << i));
+    }
+    return sets;
+}
+
+}  // namespace
+
 void Derivation::EmitLeaf(const Shape &s, int32_t node, const FileLoc &loc) {
     res.leafNodes.push_back(node);
     res.leafShapes.push_back(initialIndex);
@@ -337,6 +357,7 @@ void Derivation::EmitLeaf(const Shape &s, int32_t node, const FileLoc &loc) {
         geom::AppendMesh(s.scope, s.geometry, m.mesh);
         leaf.vertexCount = static_cast<uint32_t>(m.mesh.positions.size()) - leaf.firstVertex;
         leaf.indexCount = static_cast<uint32_t>(m.mesh.indices.size()) - leaf.firstIndex;
+        if (s.uv) leaf.uvSets = AppendUVs(*s.uv, leaf.firstVertex, m.mesh);
     }
     m.leaves.push_back(std::move(leaf));
 }

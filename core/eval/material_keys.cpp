@@ -120,6 +120,11 @@ int FindMaterialKey(std::string_view name) {
     return -1;
 }
 
+int TextureChannelOfKey(int key) {
+    int k = key - kScalars - kColours;
+    return k >= 0 && k % 6 == 0 ? k / 6 : -1;
+}
+
 Value MaterialValue(const Shape &s, int key) {
     if (Keys()[key].kind == Kind::Hex) return Hex(s.color);
     geom::Material m = s.material ? *s.material : Defaults();

@@ -18,5 +18,8 @@ namespace coniectura::eval::detail {
 // set(material.<key>, v): checks the value's type and range (failing at `loc`)
 // and gives the shape a material of its own with it; successors inherit it.
 void SetMaterialValue(Shape &s, int key, const Value &v, const FileLoc &loc);
+// The texture channel (index into geom::kTextureChannels) whose file `key`
+// names ("material.colormap"), or -1.
+[[nodiscard]] int TextureChannelOfKey(int key);
 
 }  // namespace coniectura::eval::detail

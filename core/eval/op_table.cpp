@@ -9,11 +9,12 @@ namespace coniectura::eval {
 extern const OpSignature kSplitOp, kCompOp;                        // ops_split.cpp
 extern const OpSignature kExtrudeOp, kTOp, kSOp, kROp, kCenterOp,  // ops_transform.cpp
     kAlignScopeToAxesOp, kRotateScopeOp;
-extern const OpSignature kRoofHipOp, kRoofGableOp, kRoofShedOp, kRoofPyramidOp;    // ops_roof.cpp
-extern const OpSignature kColorOp, kSetOp, kReportOp, kPrintOp;                    // ops_attr.cpp
-extern const OpSignature kTextureOp, kSetupProjectionOp, kProjectUVOp, kTileUVOp,  // ops_attr.cpp
-    kScaleUVOp, kTranslateUVOp, kRotateUVOp, kNormalizeUVOp, kDeleteUVOp, kSetNormalsOp,
-    kSoftenNormalsOp, kResetMaterialOp, kLabelOp;
+extern const OpSignature kRoofHipOp, kRoofGableOp, kRoofShedOp, kRoofPyramidOp;  // ops_roof.cpp
+extern const OpSignature kColorOp, kSetOp, kReportOp, kPrintOp;                  // ops_attr.cpp
+extern const OpSignature kTextureOp, kSetNormalsOp, kSoftenNormalsOp,            // ops_attr.cpp
+    kResetMaterialOp, kLabelOp;
+extern const OpSignature kSetupProjectionOp, kProjectUVOp, kTileUVOp,  // ops_uv.cpp
+    kScaleUVOp, kTranslateUVOp, kRotateUVOp, kNormalizeUVOp, kDeleteUVOp;
 extern const OpSignature kInsertOp, kPrimitiveCubeOp, kPrimitiveQuadOp,  // ops_insert.cpp
     kPrimitiveCylinderOp, kPrimitiveDiskOp, kPrimitiveSphereOp, kPrimitiveConeOp;
 extern const OpSignature kPackOp;                                                 // ops_pack.cpp
@@ -36,7 +37,7 @@ std::vector<const OpSignature *> RegisterOps() {
         // The house layout (paper 000): containers, size requests, rooms,
         // connections, windows in the outside walls, copies along a shape's edges.
         &kPackOp, &kSizeOp, &kRoomOp, &kConnectOp, &kWindowOp, &kAlongEdgesOp,
-        // Texturing changes no geometry; Coniectura renders colours only.
+        // Materials and texture coordinates (ops_attr.cpp, ops_uv.cpp).
         &kTextureOp, &kSetupProjectionOp, &kProjectUVOp, &kTileUVOp, &kScaleUVOp,
         &kTranslateUVOp, &kRotateUVOp, &kNormalizeUVOp, &kDeleteUVOp, &kSetNormalsOp,
         &kSoftenNormalsOp, &kResetMaterialOp, &kLabelOp,

@@ -1,5 +1,9 @@
-// Colour, attributes and output: color, set, report, print; and the texturing
-// operations, accepted and ignored (Coniectura renders colours, not textures).
+// Colour, attributes and output: color, set, report, print, texture,
+// resetMaterial; setNormals, softenNormals and label, accepted and ignored.
+// The uv operations live in ops_uv.cpp.
+#include <filesystem>
+
+#include "core/eval/assets.h"
 #include "core/eval/material_keys.h"
 #include "core/eval/run.h"
 
@@ -24,6 +28,29 @@ bool ParseHexColor(const std::string &s, glm::vec4 &out) {
     }
     out = glm::vec4(ch[0], ch[1], ch[2], ch[3]);
     return true;
+}
+
+// A texture file just set on channel `channel`: found on disk as assets are
+// (the rule file's folder, then the asset roots), or a warning, as CGA warns
+// of a missing texture and goes on.
+void ResolveTexture(Shape &cur, int channel, const FileLoc &loc, OpEnv &env) {
+    auto m = std::make_shared<geom::Material>(*cur.material);
+    geom::TextureMap &map = m->maps[channel];
+    map.path.clear();
+    if (!map.file.empty()) {
+        std::string error;
+        bool missing = false;
+        std::string dir = std::filesystem::path(loc.file).parent_path().string();
+        map.path = env.tree.prog.library->Resolve(map.file, dir, error, missing);
+        if (map.path.empty()) WarnOnce(env.eval.warnings, loc, "texture: " + error);
+    }
+    cur.material = std::move(m);
+}
+
+void SetMaterialKey(Shape &cur, int key, const Value &v, const FileLoc &loc, OpEnv &env) {
+    SetMaterialValue(cur, key, v, loc);
+    if (int channel = TextureChannelOfKey(key); channel >= 0)
+        ResolveTexture(cur, channel, loc, env);
 }
 
 // ---------------------------------------------------------------------------
@@ -95,7 +122,7 @@ void RunSet(const CItem &item, Shape &cur, OpEnv &env) {
         return;
     }
     if (args.material >= 0)
-        return SetMaterialValue(cur, args.material, env.Eval(item.args[0], cur), item.loc);
+        return SetMaterialKey(cur, args.material, env.Eval(item.args[0], cur), item.loc, env);
     Value v = env.Eval(item.args[0], cur);
     const Value &old = env.eval.AttrValue(args.slot, cur);
     if (old.index() != v.index()) {
@@ -139,8 +166,8 @@ void RunPrint(const CItem &item, Shape &cur, OpEnv &env) {
 // texture("file"): set(material.colormap, "file"); resetMaterial(): the defaults.
 
 void RunTexture(const CItem &item, Shape &cur, OpEnv &env) {
-    SetMaterialValue(cur, FindMaterialKey("material.colormap"), env.Eval(item.args[0], cur),
-                     item.loc);
+    SetMaterialKey(cur, FindMaterialKey("material.colormap"), env.Eval(item.args[0], cur), item.loc,
+                   env);
 }
 
 void RunResetMaterial(const CItem &, Shape &cur, OpEnv &) {
@@ -149,7 +176,7 @@ void RunResetMaterial(const CItem &, Shape &cur, OpEnv &) {
 }
 
 // ---------------------------------------------------------------------------
-// The UV operations: accepted with a warning, nothing run.
+// Normals and labels: accepted with a warning, nothing run.
 
 std::shared_ptr<const OpArgs> CompileIgnored(const OpCall &call, OpCompiler &c, CItem &) {
     c.Warning(call.item.loc, std::string(call.sig.name) +
@@ -203,19 +230,9 @@ extern const OpSignature kPrintOp{
     "print", 1,       1, BlockKind::None, kPrintParams, "print(value)", MeasureRole::Draws,
     nullptr, RunPrint};
 
-// Texturing changes no geometry; Coniectura renders colours only.
 extern const OpSignature kTextureOp{
     "texture",           1,       1,         BlockKind::None, kPrintParams, "texture(\"file\")",
     MeasureRole::Replay, nullptr, RunTexture};
-extern const OpSignature kSetupProjectionOp =
-    Ignored("setupProjection", 0, kMany, "setupProjection(…)");
-extern const OpSignature kProjectUVOp = Ignored("projectUV", 1, 1, "projectUV(uvSet)");
-extern const OpSignature kTileUVOp = Ignored("tileUV", 0, kMany, "tileUV(…)");
-extern const OpSignature kScaleUVOp = Ignored("scaleUV", 0, kMany, "scaleUV(…)");
-extern const OpSignature kTranslateUVOp = Ignored("translateUV", 0, kMany, "translateUV(…)");
-extern const OpSignature kRotateUVOp = Ignored("rotateUV", 0, kMany, "rotateUV(…)");
-extern const OpSignature kNormalizeUVOp = Ignored("normalizeUV", 0, kMany, "normalizeUV(…)");
-extern const OpSignature kDeleteUVOp = Ignored("deleteUV", 0, kMany, "deleteUV(…)");
 extern const OpSignature kSetNormalsOp = Ignored("setNormals", 0, kMany, "setNormals(…)");
 extern const OpSignature kSoftenNormalsOp = Ignored("softenNormals", 0, kMany, "softenNormals(…)");
 extern const OpSignature kResetMaterialOp{"resetMaterial",     0,       0,

@@ -66,7 +66,9 @@ void RunExtrude(const CItem &item, Shape &cur, OpEnv &env) {
 void RunT(const CItem &item, Shape &cur, OpEnv &env) {
     glm::dvec3 t(env.Num(item.args[0], cur, "t()"), env.Num(item.args[1], cur, "t()"),
                  env.Num(item.args[2], cur, "t()"));
+    const Scope before = cur.scope;
     cur.scope.origin += cur.scope.axes * t;
+    FollowScope(cur, before);
 }
 
 void RunS(const CItem &item, Shape &cur, OpEnv &env) {
@@ -75,7 +77,9 @@ void RunS(const CItem &item, Shape &cur, OpEnv &env) {
     for (int a = 0; a < 3; ++a) {
         if (!std::isfinite(s[a])) Fail(item.loc, "s(): size is not a finite number");
     }
+    const Scope before = cur.scope;
     cur.scope.size = s;
+    FollowScope(cur, before);
 }
 
 // ---------------------------------------------------------------------------
@@ -96,10 +100,12 @@ void RunR(const CItem &item, Shape &cur, OpEnv &env) {
         RotationXYZ(env.Num(item.args[0], cur, "r()"), env.Num(item.args[1], cur, "r()"),
                     env.Num(item.args[2], cur, "r()"));
     glm::dvec3 center = cur.scope.WorldFromScope(cur.scope.size * 0.5);
+    const Scope before = cur.scope;
     cur.scope.axes = cur.scope.axes * rot;
     if (ArgsOf<RArgs>(item).aboutCenter) {
         cur.scope.origin = center - cur.scope.axes * (cur.scope.size * 0.5);
     }
+    FollowScope(cur, before);
 }
 
 // ---------------------------------------------------------------------------
@@ -122,9 +128,11 @@ void RunCenter(const CItem &item, Shape &cur, OpEnv &) {
     const Scope &p = cur.parentScope;
     glm::dvec3 theirs = p.WorldFromScope(p.size * 0.5);
     glm::dvec3 delta = glm::transpose(cur.scope.axes) * (theirs - mine);
+    const Scope before = cur.scope;
     for (int a = 0; a < 3; ++a) {
         if (axes & (1 << a)) cur.scope.origin += cur.scope.axes[a] * delta[a];
     }
+    FollowScope(cur, before);
 }
 
 // ---------------------------------------------------------------------------

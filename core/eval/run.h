@@ -14,6 +14,7 @@
 #include "core/base/random.h"
 #include "core/eval/interpreter.h"
 #include "core/eval/op_table.h"
+#include "core/eval/uv_state.h"
 #include "core/geom/floor_plan.h"
 
 namespace coniectura::eval::detail {
@@ -94,6 +95,7 @@ struct Shape {
     Geometry geometry;
     glm::vec4 color{1.0f};
     std::shared_ptr<const geom::Material> material;  // set(material.…); null: the defaults
+    std::shared_ptr<const UVState> uv;               // uv sets (uv_state.h); null: none
     const Asset *asset = nullptr;                    // the inserted asset (owned by the program)
     base::RandomStream rng;
     int32_t splitIndex = 0, splitTotal = 0, compIndex = 0, compTotal = 0;

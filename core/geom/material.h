@@ -15,6 +15,7 @@ namespace coniectura::geom {
 // A texture channel: its file (as written in the rules) and placement.
 struct TextureMap {
     std::string file;
+    std::string path;  // the file found on disk (canonical), "" when it was not found
     double su = 1, sv = 1, tu = 0, tv = 0, rw = 0;  // scale, translation, rotation (degrees)
 
     friend bool operator==(const TextureMap &, const TextureMap &) = default;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <variant>
@@ -20,6 +21,10 @@ struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<uint32_t> indices;  // three per triangle
+    // Texture coordinates by CGA uv set (0..9): uvs[i] is empty when no leaf
+    // has set i, else it covers at least the vertex range of every leaf that
+    // has it (Leaf::uvSets); the entries of other vertices are (0, 0).
+    std::array<std::vector<glm::vec2>, 10> uvs;
 
     size_t TriangleCount() const { return indices.size() / 3; }
 };
@@ -43,6 +48,7 @@ struct Leaf {
     int initialShape = 0;  // index into Model::initialShapes
     uint32_t firstVertex = 0, vertexCount = 0;
     uint32_t firstIndex = 0, indexCount = 0;  // indices are absolute into Mesh::positions
+    uint16_t uvSets = 0;                      // bit i: the leaf has uv set i (Mesh::uvs[i])
     // More values exports attach to the leaf (a study's frequency of the
     // element and its interval, for instance).
     std::vector<NamedValue> extras;
