@@ -86,6 +86,17 @@ LeafGeometry GetLeafGeometry(const geom::Mesh &mesh, const geom::Leaf &leaf) {
     }
     for (size_t i = 0; i < n; ++i)
         if (!good[i]) g.normals[i] = glm::vec3(0.0f, 1.0f, 0.0f);
+    for (size_t set = 0; set < mesh.uvs.size(); ++set) {
+        const std::vector<glm::vec2> &uvs = mesh.uvs[set];
+        if (!(leaf.uvSets & (1u << set)) || uvs.size() < v.end) continue;
+        g.uvs.resize(set + 1);
+        g.uvs[set].resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            glm::vec2 uv = uvs[v.begin + i];
+            for (int k = 0; k < 2; ++k) uv[k] = std::isfinite(uv[k]) ? uv[k] : 0.0f;
+            g.uvs[set][i] = uv;
+        }
+    }
     return g;
 }
 

@@ -18,6 +18,9 @@ struct LeafGeometry {
     std::vector<glm::vec3> positions;  // the leaf's vertex range; non-finite coordinates -> 0
     std::vector<glm::vec3> normals;    // one per position, unit length (see GetLeafGeometry)
     std::vector<uint32_t> indices;     // three per triangle, rebased: 0 is the first position
+    // By uv set (0..9): one per position when the leaf has the set (non-finite -> 0), else
+    // empty. Sized to the leaf's highest set + 1 (empty when it has none).
+    std::vector<std::vector<glm::vec2>> uvs;
 
     size_t TriangleCount() const { return indices.size() / 3; }
     bool Empty() const { return indices.empty(); }
@@ -28,6 +31,7 @@ struct LeafGeometry {
 // model gives valid output; CheckModel reports such models. A normal that is missing,
 // non-finite or near zero is replaced by the normal of a triangle using the vertex, else
 // by +y; the others are renormalised. Leaves without triangles give Empty() geometry.
+// A uv set the leaf claims (Leaf::uvSets) but the mesh does not cover is left out.
 LeafGeometry GetLeafGeometry(const geom::Mesh &mesh, const geom::Leaf &leaf);
 
 // The number of triangles GetLeafGeometry(mesh, leaf) keeps, without copying anything.

@@ -6,6 +6,7 @@
 #include "core/base/file_util.h"
 #include "core/export/color.h"
 #include "core/export/leaf_geometry.h"
+#include "core/export/texture_files.h"
 
 namespace coniectura::exporter {
 
@@ -48,7 +49,8 @@ std::string MaterialName(int index, const glm::vec4 &color) {
 // A material's MTL statements: the Phong terms, the PBR extension (Pr, Pm, Ke) and the
 // texture channels MTL has (map_Kd, bump, map_Ks, map_d, norm, map_Ke, map_Pr, map_Pm) with
 // their scale (-s) and offset (-o); dirt and occlusion maps have none.
-void AppendMaterial(std::string &mtl, const glm::vec4 &c, const geom::Material &m) {
+void AppendMaterial(std::string &mtl, const glm::vec4 &c, const geom::Material &m,
+                    TextureFiles &images) {
     AppendVec3(mtl, "Ka", glm::vec3(m.ambient));
     AppendVec3(mtl, "Kd", glm::vec3(c));
     AppendVec3(mtl, "Ks", glm::vec3(m.specular));
@@ -78,7 +80,8 @@ void AppendMaterial(std::string &mtl, const glm::vec4 &c, const geom::Material &
         AppendFloat(mtl, static_cast<float>(t.tu));
         mtl += ' ';
         AppendFloat(mtl, static_cast<float>(t.tv));
-        mtl += " 0 " + t.file + "\n";
+        // A file found on disk is copied beside the OBJ; another keeps its name as written.
+        mtl += " 0 " + (t.path.empty() ? t.file : images.NameFor(t.path)) + "\n";
     }
 }
 
@@ -90,7 +93,7 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
     obj += "# Coniectura\n";
     obj += "mtllib " + mtlName + "\n";
     LookTable looks;
-    uint64_t nextVertex = 1;  // OBJ counts from 1, over the whole file
+    uint64_t nextVertex = 1, nextUV = 1;  // OBJ counts from 1, over the whole file
     for (const geom::Leaf &leaf : model.leaves) {
         std::string name = ObjName(leaf.key);
         obj += "o " + name + "\n";
@@ -101,28 +104,41 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
         obj += "usemtl " + MaterialName(material, looks.Looks()[material].color) + "\n";
         for (const glm::vec3 &p : g.positions) AppendVec3(obj, "v", p);
         for (const glm::vec3 &n : g.normals) AppendVec3(obj, "vn", n);
+        // OBJ has one uv set: CGA's set 0 (the colour map's).
+        const bool uvs = !g.uvs.empty() && !g.uvs[0].empty();
+        for (size_t v = 0; uvs && v < g.uvs[0].size(); ++v) {
+            obj += "vt ";
+            AppendFloat(obj, g.uvs[0][v].x);
+            obj += ' ';
+            AppendFloat(obj, g.uvs[0][v].y);
+            obj += '\n';
+        }
         for (size_t t = 0; t < g.indices.size(); t += 3) {
             obj += 'f';
             for (int k = 0; k < 3; ++k) {
                 std::string i = std::to_string(nextVertex + g.indices[t + k]);
                 obj += ' ';
                 obj += i;
-                obj += "//";
+                obj += '/';
+                if (uvs) obj += std::to_string(nextUV + g.indices[t + k]);
+                obj += '/';
                 obj += i;
             }
             obj += '\n';
         }
         nextVertex += g.positions.size();
+        if (uvs) nextUV += g.positions.size();
     }
 
     std::string &mtl = files.mtl;
     mtl += "# Coniectura\n";
+    TextureFiles images;
     for (size_t m = 0; m < looks.Looks().size(); ++m) {
         const LookTable::Look &look = looks.Looks()[m];
         const glm::vec4 &c = look.color;
         mtl += "\nnewmtl " + MaterialName(static_cast<int>(m), c) + "\n";
         if (look.material) {
-            AppendMaterial(mtl, c, *look.material);
+            AppendMaterial(mtl, c, *look.material, images);
             continue;
         }
         mtl += "Ka 0 0 0\n";
@@ -132,6 +148,7 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName) {
         AppendFloat(mtl, c.a);
         mtl += "\nillum 1\n";
     }
+    files.images = images.Files();
     return files;
 }
 
@@ -146,6 +163,8 @@ std::string ExportObj(const geom::Model &model, const std::string &objPath) {
     if (mtlPath == objPath)
         return "cannot export '" + objPath + "': the OBJ path must not end in .mtl";
     ObjFiles files = WriteObj(model, std::filesystem::path(mtlPath).filename().string());
+    std::string dir = std::filesystem::path(objPath).parent_path().string();
+    if (std::string error = CopyTextures(files.images, dir); !error.empty()) return error;
     if (std::string error = base::WriteFileAtomic(mtlPath, files.mtl); !error.empty()) return error;
     return base::WriteFileAtomic(objPath, files.obj);
 }

@@ -5,12 +5,15 @@
 // One group per leaf (`o` and `g` lines named by the leaf key, whitespace replaced by '_'),
 // in derivation order; a leaf with triangles follows with `usemtl`, its own vertices (`v`),
 // one normal per vertex (`vn`) and its triangles (`f v//vn ...`). A leaf without triangles
-// keeps an empty group. One MTL material per distinct leaf colour, in first-use order, named
+// keeps an empty group. A leaf with uv set 0 writes it as `vt` lines and `f v/vt/vn`
+// faces. One MTL material per distinct leaf look, in first-use order, named
 // "m<index>_<rrggbb[aa]>"; `Kd` is the sRGB colour as the rules write it (the convention of
 // OBJ viewers) and `d` its alpha. Numbers are the shortest text that reads back to the same
 // float, so the same model always gives the same bytes.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/geom/mesh.h"
 
@@ -19,6 +22,9 @@ namespace coniectura::exporter {
 struct ObjFiles {
     std::string obj;
     std::string mtl;
+    // The texture files the MTL names beside it: (file on disk, path relative to the OBJ,
+    // "textures/<file name>"), in first-use order. ExportObj copies them.
+    std::vector<std::pair<std::string, std::string>> images;
 };
 
 // The OBJ and MTL text of `model`; the OBJ's `mtllib` line names `mtlName` (a path relative

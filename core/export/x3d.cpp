@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <glm/gtc/quaternion.hpp>
 #include <map>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include "core/base/file_util.h"
 #include "core/export/color.h"
 #include "core/export/leaf_geometry.h"
+#include "core/export/texture_files.h"
 #include "core/export/xml_text.h"
 
 namespace coniectura::exporter {
@@ -230,6 +232,10 @@ class X3dWriter {
   public:
     explicit X3dWriter(const geom::Model &model) : model_(model) {}
 
+    const std::vector<std::pair<std::string, std::string>> &Textures() const {
+        return textures_.Files();
+    }
+
     std::string Write() {
         const size_t shapeCount = model_.initialShapes.size();
         // About 30 bytes a vertex (coordinates and normals as shortest text)
@@ -412,9 +418,47 @@ class X3dWriter {
         return DefName("M", color, ColorHex(colors_.Colors()[color]).substr(1));
     }
 
+    // The colour map of a leaf that has uv set 0 and a colour map found on disk, or null.
+    static const geom::TextureMap *ColorMap(const geom::Leaf &leaf, const LeafGeometry &g) {
+        if (!leaf.material || g.uvs.empty() || g.uvs[0].empty()) return nullptr;
+        const geom::TextureMap &t = leaf.material->maps[0];
+        return t.path.empty() ? nullptr : &t;
+    }
+
+    // A textured leaf's own Appearance: its Material, the ImageTexture (DEF'd at the
+    // image's first use, USE'd after) and a TextureTransform for CGA's placement (uv' =
+    // s · uv + t) when it is not the identity.
+    void WriteTexturedAppearance(const glm::vec4 &c, const geom::TextureMap &t) {
+        xml_.Open("Appearance");
+        Attrs attrs = {{"diffuseColor", Numbers<float>({c.r, c.g, c.b})}};
+        if (c.a < 1.0f) attrs.push_back({"transparency", Numbers<float>({1.0f - c.a})});
+        xml_.Empty("Material", attrs);
+        const std::string name = textures_.NameFor(t.path);
+        size_t k = 0;
+        while (k < textureDefs_.size() && textureDefs_[k] != name) ++k;
+        const std::string def =
+            DefName("T", static_cast<int>(k), std::filesystem::path(name).stem().string());
+        if (k < textureDefs_.size()) {
+            xml_.Empty("ImageTexture", {{"USE", def}});
+        } else {
+            textureDefs_.push_back(name);
+            xml_.Empty("ImageTexture", {{"DEF", def}, {"url", MfString({name})}});
+        }
+        if (t.su != 1 || t.sv != 1 || t.tu != 0 || t.tv != 0 || t.rw != 0) {
+            // X3D applies Tc' = −C × S × R × C × T × Tc: with the centre at 0, T then R then S.
+            xml_.Empty("TextureTransform",
+                       {{"scale", Numbers<double>({t.su, t.sv})},
+                        {"rotation", Numbers<double>({t.rw * 3.14159265358979323846 / 180})},
+                        {"translation", Numbers<double>({t.su != 0 ? t.tu / t.su : t.tu,
+                                                         t.sv != 0 ? t.tv / t.sv : t.tv})}});
+        }
+        xml_.Close("Appearance");
+    }
+
     template <typename Vec>
     void WriteFaceSet(const std::vector<Vec> &positions, const std::vector<Vec> &normals,
-                      const std::vector<uint32_t> &indices) {
+                      const std::vector<uint32_t> &indices,
+                      const std::vector<glm::vec2> *uvs = nullptr) {
         std::string coordIndex, points, vectors;
         for (size_t t = 0; t + 3 <= indices.size(); t += 3) {
             for (int k = 0; k < 3; ++k) {
@@ -438,6 +482,16 @@ class X3dWriter {
         xml_.Open("IndexedFaceSet", {{"solid", "false"}, {"coordIndex", coordIndex}});
         xml_.Empty("Coordinate", {{"point", points}});
         xml_.Empty("Normal", {{"vector", vectors}});
+        if (uvs) {
+            std::string point;
+            for (size_t i = 0; i < uvs->size(); ++i) {
+                if (i > 0) point += ' ';
+                AppendNumber(point, (*uvs)[i].x);
+                point += ' ';
+                AppendNumber(point, (*uvs)[i].y);
+            }
+            xml_.Empty("TextureCoordinate", {{"point", point}});
+        }
         xml_.Close("IndexedFaceSet");
     }
 
@@ -448,7 +502,10 @@ class X3dWriter {
         if (plan.prototype < 0 || plan.mode == LeafMode::Full) {
             xml_.Open("Shape");
             WriteLeafMetadata(leaf);
-            if (!g.Empty()) {
+            if (const geom::TextureMap *t = g.Empty() ? nullptr : ColorMap(leaf, g)) {
+                WriteTexturedAppearance(ClampColor(leaf.color), *t);
+                WriteFaceSet(g.positions, g.normals, g.indices, &g.uvs[0]);
+            } else if (!g.Empty()) {
                 WriteAppearance(colors_.Add(leaf.color));
                 WriteFaceSet(g.positions, g.normals, g.indices);
             }
@@ -480,6 +537,8 @@ class X3dWriter {
     XmlWriter xml_;
     ColorTable colors_;
     std::vector<bool> materialWritten_;
+    TextureFiles textures_;
+    std::vector<std::string> textureDefs_;  // image names in DEF order
     std::vector<LeafGeometry> geometry_;
     std::vector<LeafPlan> plans_;
     std::vector<Prototype> prototypes_;
@@ -487,14 +546,22 @@ class X3dWriter {
 
 }  // namespace
 
-std::string WriteX3d(const geom::Model &model) {
-    return X3dWriter(model).Write();
+std::string WriteX3d(const geom::Model &model,
+                     std::vector<std::pair<std::string, std::string>> *textures) {
+    X3dWriter writer(model);
+    std::string text = writer.Write();
+    if (textures) *textures = writer.Textures();
+    return text;
 }
 
 std::string ExportX3d(const geom::Model &model, const std::string &path) {
     if (std::string problem = CheckModel(model); !problem.empty())
         return "cannot export '" + path + "': " + problem;
-    return base::WriteFileAtomic(path, WriteX3d(model));
+    std::vector<std::pair<std::string, std::string>> textures;
+    std::string text = WriteX3d(model, &textures);
+    std::string dir = std::filesystem::path(path).parent_path().string();
+    if (std::string error = CopyTextures(textures, dir); !error.empty()) return error;
+    return base::WriteFileAtomic(path, text);
 }
 
 }  // namespace coniectura::exporter

@@ -35,6 +35,8 @@
 // the same bytes.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/geom/mesh.h"
 
@@ -42,10 +44,16 @@ namespace coniectura::exporter {
 
 // The X3D document of `model`. Geometry is read through GetLeafGeometry
 // (core/export/leaf_geometry.h), so an inconsistent model still gives a valid document.
-std::string WriteX3d(const geom::Model &model);
+// A leaf with uv set 0 and a colour map found on disk gets its own Appearance with an
+// ImageTexture (url "textures/<file>", DEF'd at the image's first use and USE'd after), a
+// TextureTransform for the map's placement, and a TextureCoordinate in its face set;
+// `textures`, when given, receives the images to place beside the file (TextureFiles).
+std::string WriteX3d(const geom::Model &model,
+                     std::vector<std::pair<std::string, std::string>> *textures = nullptr);
 
-// Writes WriteX3d(model) to `path` atomically. Returns an error message ("" on success):
-// when the model fails CheckModel (nothing is written) or the file cannot be written.
+// Writes WriteX3d(model) to `path` atomically, with its textures copied beside it. Returns an error
+// message ("" on success): when the model fails CheckModel (nothing is written) or the file cannot
+// be written.
 [[nodiscard]] std::string ExportX3d(const geom::Model &model, const std::string &path);
 
 }  // namespace coniectura::exporter

@@ -402,3 +402,76 @@ TEST(Glb, VertexColoursAndLeafExtras) {
 
 }  // namespace
 }  // namespace coniectura::exporter
+
+#include "tests/export/textured_model.h"
+
+namespace coniectura::exporter {
+namespace {
+
+using testing::TexturedFacade;
+
+TEST(GlbTextures, TexCoordsMaterialAndEmbeddedImage) {
+    geom::Model model = TexturedFacade();
+    ASSERT_EQ(model.leaves.size(), 3u);
+    Glb glb = ParseGlb(WriteGlb(model));
+    const json &doc = glb.doc;
+    ASSERT_EQ(doc["materials"].size(), 2u);  // the two halves share one
+    const json &brick = doc["materials"][0];
+    EXPECT_EQ(brick["pbrMetallicRoughness"]["baseColorTexture"],
+              json({{"index", 0}, {"texCoord", 0}}));
+    EXPECT_FALSE(doc["materials"][1]["pbrMetallicRoughness"].contains("baseColorTexture"));
+    EXPECT_FALSE(doc.contains("extensionsUsed"));
+    ASSERT_EQ(doc["images"].size(), 1u);  // one file, embedded once
+    EXPECT_EQ(doc["images"][0]["mimeType"], "image/png");
+    EXPECT_EQ(doc["textures"], json::array({{{"sampler", 0}, {"source", 0}}}));
+    const json &view = doc["bufferViews"][doc["images"][0]["bufferView"].get<int>()];
+    std::string file = base::ReadFile("assets/textures/brick.png").value_or("");
+    ASSERT_FALSE(file.empty());
+    EXPECT_EQ(glb.bin.substr(view["byteOffset"].get<size_t>(), view["byteLength"].get<size_t>()),
+              file);
+    // The second half's corners: u = x / 1.5 from 2 to 4 m, v = y (flipped for glTF).
+    const json &attrs = doc["meshes"][1]["primitives"][0]["attributes"];
+    ASSERT_TRUE(attrs.contains("TEXCOORD_0"));
+    EXPECT_FALSE(doc["meshes"][2]["primitives"][0]["attributes"].contains("TEXCOORD_0"));
+    const json &uv = doc["accessors"][attrs["TEXCOORD_0"].get<size_t>()];
+    EXPECT_EQ(uv["type"], "VEC2");
+    EXPECT_FLOAT_EQ(ReadFloat(glb, uv, 0, 0), 2 / 1.5f);
+    EXPECT_FLOAT_EQ(ReadFloat(glb, uv, 0, 1), 1.0f);
+    EXPECT_FLOAT_EQ(ReadFloat(glb, uv, 2, 0), 4 / 1.5f);
+    EXPECT_FLOAT_EQ(ReadFloat(glb, uv, 2, 1), -2.0f);
+}
+
+TEST(GlbTextures, PlacementBecomesKhrTextureTransform) {
+    geom::Model model =
+        TexturedFacade("set(material.colormap.su, 2) set(material.colormap.tv, 0.25)");
+    json doc = ParseGlb(WriteGlb(model)).doc;
+    EXPECT_EQ(doc["extensionsUsed"], json::array({"KHR_texture_transform"}));
+    EXPECT_FALSE(doc.contains("extensionsRequired"));
+    const json &t = doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+                       ["KHR_texture_transform"];
+    EXPECT_EQ(t["scale"], json::array({2.0, 1.0}));
+    EXPECT_EQ(t["offset"], json::array({0.0, -0.25}));  // 1 − sv − tv: v runs down in glTF
+    EXPECT_FALSE(t.contains("rotation"));
+}
+
+TEST(GlbTextures, PassesKhronosValidator) {
+    std::filesystem::path root = testing::RepoRoot();
+    if (std::system("node --version >/dev/null 2>&1") != 0 ||
+        !std::filesystem::exists(root / "tools/node/node_modules/gltf-validator/package.json"))
+        GTEST_SKIP() << "gltf-validator not installed: run scripts/node-tools.sh";
+    testing::TempDir dir("glb_textures");
+    for (const char *placement :
+         {"", "set(material.colormap.su, 2) set(material.colormap.rw, 30)"}) {
+        std::string path = (dir.path() / "facade.glb").string();
+        ASSERT_EQ(ExportGlb(TexturedFacade(placement), path), "");
+        ValidatorRun run = RunValidator(root, path);
+        ASSERT_EQ(run.status, 0) << run.output;
+        json issues = json::parse(run.output, nullptr, false);
+        ASSERT_FALSE(issues.is_discarded()) << run.output;
+        EXPECT_EQ(issues["numErrors"], 0) << run.output;
+        EXPECT_EQ(issues["numWarnings"], 0) << run.output;
+    }
+}
+
+}  // namespace
+}  // namespace coniectura::exporter

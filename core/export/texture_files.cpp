@@ -1,0 +1,37 @@
+#include "core/export/texture_files.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace coniectura::exporter {
+
+std::string TextureFiles::NameFor(const std::string &path) {
+    for (const auto &[source, name] : files_)
+        if (source == path) return name;
+    const std::string base = std::filesystem::path(path).filename().string();
+    std::string name = "textures/" + base;
+    for (int n = 1;; ++n) {
+        bool taken = false;
+        for (const auto &file : files_) taken = taken || file.second == name;
+        if (!taken) break;
+        name = "textures/" + std::to_string(n) + "_" + base;
+    }
+    files_.emplace_back(path, name);
+    return name;
+}
+
+std::string CopyTextures(const std::vector<std::pair<std::string, std::string>> &files,
+                         const std::string &dir) {
+    namespace fs = std::filesystem;
+    for (const auto &[source, name] : files) {
+        const fs::path to = fs::path(dir) / name;
+        std::error_code ec;
+        fs::create_directories(to.parent_path(), ec);
+        if (!ec) fs::copy_file(source, to, fs::copy_options::overwrite_existing, ec);
+        if (ec)
+            return "cannot copy texture '" + source + "' to '" + to.string() + "': " + ec.message();
+    }
+    return {};
+}
+
+}  // namespace coniectura::exporter

@@ -1,0 +1,30 @@
+#pragma once
+
+// The texture images an OBJ or X3D export names beside itself: each file found on disk
+// (geom::TextureMap::path) gets one name relative to the exported file, "textures/<file
+// name>" (numbered "textures/<n>_<file name>" when another file had that name first), and
+// is copied there with the export.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace coniectura::exporter {
+
+class TextureFiles {
+  public:
+    // The name `path` is written under, given on first use.
+    std::string NameFor(const std::string &path);
+    // (file on disk, name relative to the export), in first-use order.
+    const std::vector<std::pair<std::string, std::string>> &Files() const { return files_; }
+
+  private:
+    std::vector<std::pair<std::string, std::string>> files_;
+};
+
+// Copies every file of `files` to `dir`/<its name>, making folders. Returns an error
+// message, "" on success.
+[[nodiscard]] std::string CopyTextures(
+    const std::vector<std::pair<std::string, std::string>> &files, const std::string &dir);
+
+}  // namespace coniectura::exporter
