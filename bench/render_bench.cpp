@@ -155,15 +155,36 @@ BENCHMARK(BM_BvhBuild)
                    {1, 0}})
     ->Unit(benchmark::kMillisecond);
 
+// Every leaf of `m` textured with the library's ashlar (uv set 0 a world
+// projection of 1.5 × 0.75 m tiles, u along x + z), as a textured study's
+// hypotheses are: the colour map × the leaf's colour.
+void AddTextures(geom::Model &m) {
+    auto mat = std::make_shared<geom::Material>();
+    mat->maps[0].file = "assets/textures/stone_ashlar.png";
+    mat->maps[0].path = std::string(CONIECTURA_SOURCE_DIR) + "/" + mat->maps[0].file;
+    m.mesh.uvs[0].clear();
+    for (const glm::vec3 &p : m.mesh.positions)
+        m.mesh.uvs[0].push_back({(p.x + p.z) / 1.5f, p.y / 0.75f});
+    for (geom::Leaf &leaf : m.leaves) {
+        leaf.uvSets = 1;
+        leaf.material = mat;
+    }
+}
+
 // One thumbnail as a study makes it: build the hypothesis's scene, path-trace
 // 256² at 16 spp with 3 bounces on 2 threads, tone-map. Arg 1: build quality;
 // arg 2: rays in packets (1) or single (0); arg 3: quads (1) or triangles (0);
 // arg 4: with the AOV pass (1, one more ray a pixel, for EXR output) or without;
-// arg 5: the sun as a delta light (0, the default) or the real 0.265° disk (1).
+// arg 5: the sun as a delta light (0, the default) or the real 0.265° disk (1);
+// arg 6: every leaf textured (1; the textures shared by the scenes, as a study's).
 void BM_Thumbnail(benchmark::State &state) {
     geom::Model m = Building();
     m.mesh.positions.reserve(m.mesh.positions.size() + 1);
     SceneOptions so;
+    if (state.range(5) != 0) {
+        AddTextures(m);
+        so.textures = std::make_shared<TextureLibrary>();
+    }
     so.quality = static_cast<BuildQuality>(state.range(0));
     RenderOptions opt;
     opt.width = opt.height = 256;
@@ -199,16 +220,17 @@ void BM_Thumbnail(benchmark::State &state) {
     state.counters["render_Mrays/s"] = static_cast<double>(rays) / 1e3 / renderMs;
     state.SetLabel(std::string(ToString(so.quality)) +
                    (opt.packets ? ", packets" : ", single rays") +
-                   (so.pairQuads ? ", quads" : ", triangles"));
+                   (so.pairQuads ? ", quads" : ", triangles") + (so.textures ? ", textured" : ""));
 }
 BENCHMARK(BM_Thumbnail)
-    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 0, 0})  // a study's thumbnails
-    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 1, 0})
-    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 0, 1})
-    ->Args({static_cast<int>(BuildQuality::Medium), 0, 0, 0, 0})
-    ->Args({static_cast<int>(BuildQuality::Medium), 1, 1, 0, 0})
-    ->Args({static_cast<int>(BuildQuality::Low), 1, 0, 0, 0})
-    ->Args({static_cast<int>(BuildQuality::High), 1, 0, 0, 0})
+    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 0, 0, 0})  // a study's thumbnails
+    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 0, 0, 1})  // textured
+    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 1, 0, 0})
+    ->Args({static_cast<int>(BuildQuality::Medium), 1, 0, 0, 1, 0})
+    ->Args({static_cast<int>(BuildQuality::Medium), 0, 0, 0, 0, 0})
+    ->Args({static_cast<int>(BuildQuality::Medium), 1, 1, 0, 0, 0})
+    ->Args({static_cast<int>(BuildQuality::Low), 1, 0, 0, 0, 0})
+    ->Args({static_cast<int>(BuildQuality::High), 1, 0, 0, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()  // CPU: both threads' time, robust to a busy machine
     ->UseRealTime();

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 
 #include "render/ray_kernels.h"
 #include "render/sampling.h"
@@ -40,6 +41,14 @@ class Tracer {
           env_(env),
           opt_(opt) {
         overrideAlbedo_ = opt.leafAlbedo.size() == scene.Leaves().size() && !opt.leafAlbedo.empty();
+        // A pixel's width at 1 m: the footprint that picks a texture's mip level.
+        pixelAngle_ = camera.projection == Projection::Perspective
+                          ? 2.0f * std::tan(0.5f * glm::radians(camera.fovY)) /
+                                static_cast<float>(std::max(opt.height, 1))
+                          : 0.0f;
+        pixelWidth_ = camera.projection == Projection::Perspective
+                          ? 0.0f
+                          : camera.orthoHeight / static_cast<float>(std::max(opt.height, 1));
     }
 
     void RenderTile(int tx, int ty, Framebuffer &fb, Counters &c) const {
@@ -55,7 +64,15 @@ class Tracer {
         if (h.geomId == Scene::kGroundGeometry) return scene_.GroundAlbedo();
         uint32_t leaf = scene_.LeafOfPrimitive(h.primId);
         if (leaf == Scene::kNoLeaf) return kNoLeafAlbedo;
-        return overrideAlbedo_ ? opt_.leafAlbedo[leaf] : scene_.Leaves()[leaf].albedo;
+        if (overrideAlbedo_) return opt_.leafAlbedo[leaf];
+        const LeafShading &shading = scene_.Leaves()[leaf];
+        if (shading.texture < 0) return shading.albedo;
+        // The colour map × the colour (CGA's colormap × color), filtered over the
+        // pixel's footprint at the hit (a cone through the camera pixel).
+        const TriangleUV &t = scene_.UVOfPrimitive(h.primId);
+        glm::vec2 uv = t.uv[0] * (1.0f - h.u - h.v) + t.uv[1] * h.u + t.uv[2] * h.v;
+        float footprint = (pixelAngle_ * h.t + pixelWidth_) * t.texelsPerMetre;
+        return shading.albedo * scene_.Textures()[shading.texture]->Lookup(uv, footprint);
     }
 
     // One 4 × 4 block: for each sample, the 16 paths advance together, vertex by
@@ -262,6 +279,7 @@ class Tracer {
     const Environment &env_;
     const RenderOptions &opt_;
     bool overrideAlbedo_ = false;
+    float pixelAngle_ = 0.0f, pixelWidth_ = 0.0f;
 };
 
 }  // namespace

@@ -40,7 +40,8 @@ struct Hit {
     bool hit = false;
     float t = 0.0f;  // hit distance; 0 for a miss
     unsigned geomId = RTC_INVALID_GEOMETRY_ID, primId = 0;
-    glm::vec3 ng{0.0f};  // geometric normal as Embree returns it (unnormalised)
+    glm::vec3 ng{0.0f};        // geometric normal as Embree returns it (unnormalised)
+    float u = 0.0f, v = 0.0f;  // barycentric coordinates of the hit (Embree's u, v)
 };
 
 inline void InitRay(RTCRay &r, const glm::vec3 &o, const glm::vec3 &d, float tfar = kInf) {
@@ -86,6 +87,8 @@ inline void IntersectLanes(RTCScene scene, bool packets, bool coherent, const in
             h.primId = h.hit ? rh.hit.primID[i] : 0;
             h.ng = h.hit ? glm::vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i])
                          : glm::vec3(0.0f, 1.0f, 0.0f);
+            h.u = h.hit ? rh.hit.u[i] : 0.0f;
+            h.v = h.hit ? rh.hit.v[i] : 0.0f;
         }
         return;
     }
@@ -104,6 +107,8 @@ inline void IntersectLanes(RTCScene scene, bool packets, bool coherent, const in
         h.primId = h.hit ? rh.hit.primID : 0;
         h.ng =
             h.hit ? glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z) : glm::vec3(0.0f, 1.0f, 0.0f);
+        h.u = h.hit ? rh.hit.u : 0.0f;
+        h.v = h.hit ? rh.hit.v : 0.0f;
     }
 }
 

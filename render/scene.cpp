@@ -189,10 +189,44 @@ Scene::MeshView Scene::GatherMesh(std::span<const geom::Model *const> models) {
 }
 
 // Shading of every leaf, numbered across models, and the triangle → leaf map.
+// The leaf's colour map, if it has one on disk and uv set 0: its texture, and
+// the uvs of its triangles (global numbers from `firstTriangle`, the mesh's
+// from the leaf's first index).
+void Scene::TextureLeaf(const geom::Model &model, const geom::Leaf &leaf, size_t firstTriangle,
+                        size_t count, TextureLibrary &library, LeafShading &shading) {
+    if (!leaf.material || !(leaf.uvSets & 1u)) return;
+    const geom::TextureMap &map = leaf.material->maps[0];
+    const std::vector<glm::vec2> &uvs = model.mesh.uvs[0];
+    if (map.path.empty() || uvs.size() < size_t(leaf.firstVertex) + leaf.vertexCount) return;
+    std::shared_ptr<const Texture> texture = library.Get(map.path);
+    if (!texture) return;
+    auto it = std::find(textures_.begin(), textures_.end(), texture);
+    shading.texture = static_cast<int32_t>(it - textures_.begin());
+    if (it == textures_.end()) textures_.push_back(texture);
+    shading.uvScale = glm::vec2(map.su, map.sv);
+    shading.uvOffset = glm::vec2(map.tu, map.tv);
+    const float texels = std::sqrt(float(texture->Width()) * float(texture->Height()));
+    for (size_t k = 0; k < count; ++k) {
+        TriangleUV &t = triangleUV_[firstTriangle + k];
+        glm::vec3 p[3];
+        for (int c = 0; c < 3; ++c) {
+            uint32_t index = model.mesh.indices[leaf.firstIndex + 3 * k + c];
+            if (index >= uvs.size() || index >= model.mesh.positions.size()) return;
+            t.uv[c] = uvs[index] * shading.uvScale + shading.uvOffset;
+            p[c] = model.mesh.positions[index];
+        }
+        glm::vec2 du = t.uv[1] - t.uv[0], dv = t.uv[2] - t.uv[0];
+        float uvArea = std::abs(du.x * dv.y - du.y * dv.x);
+        float area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+        t.texelsPerMetre = area > 0.0f ? texels * std::sqrt(uvArea / area) : 0.0f;
+    }
+}
+
 std::vector<uint32_t> Scene::ShadeLeaves(std::span<const geom::Model *const> models,
                                          std::map<std::string, uint32_t, std::less<>> &labelIds,
-                                         size_t triangleCount) {
+                                         size_t triangleCount, const SceneOptions &options) {
     std::vector<uint32_t> triangleLeaf(triangleCount, kNoLeaf);
+    std::shared_ptr<TextureLibrary> library = options.textures;
     size_t triangleBase = 0;
     for (const geom::Model *m : models) {
         for (const geom::Leaf &leaf : m->leaves) {
@@ -205,6 +239,12 @@ std::vector<uint32_t> Scene::ShadeLeaves(std::span<const geom::Model *const> mod
             size_t last = std::min(triangleBase + (size_t(leaf.firstIndex) + leaf.indexCount) / 3,
                                    triangleCount);
             for (size_t t = first; t < last; ++t) triangleLeaf[t] = leafIndex;
+            if (!options.pairQuads && leaf.material && !leaf.material->maps[0].path.empty() &&
+                last > first) {
+                if (!library) library = std::make_shared<TextureLibrary>();
+                if (triangleUV_.empty()) triangleUV_.resize(triangleCount);
+                TextureLeaf(*m, leaf, first, last - first, *library, leaves_.back());
+            }
         }
         triangleBase += m->mesh.indices.size() / 3;
         bounds_.Extend(ModelBounds(*m));
@@ -265,7 +305,7 @@ void Scene::Build(const Device &device, std::span<const geom::Model *const> mode
     std::map<std::string, uint32_t, std::less<>> labelIds =
         NumberLabels(models, options.labelOrder);
     MeshView mesh = GatherMesh(models);
-    std::vector<uint32_t> triangleLeaf = ShadeLeaves(models, labelIds, mesh.triangleCount);
+    std::vector<uint32_t> triangleLeaf = ShadeLeaves(models, labelIds, mesh.triangleCount, options);
 
     // Vertices referenced out of range would make Embree read out of bounds.
     for (size_t i = 0; i < mesh.triangleCount * 3; ++i) {

@@ -13,6 +13,7 @@
 #include "core/geom/mesh.h"
 #include "render/bounds.h"
 #include "render/device.h"
+#include "render/texture.h"
 
 struct RTCSceneTy;  // Embree's opaque scene handle
 
@@ -50,6 +51,10 @@ struct SceneOptions {
     // label of the scene gets the following ids in lexicographic order. Empty:
     // all labels sorted. A study passes one order so ids agree across scenes.
     std::vector<std::string> labelOrder;
+    // Where the leaves' colour maps are read (shared by a study's scenes); null:
+    // the scene reads its own. Leaves with a colour map found on disk and uv
+    // set 0 are textured (colour × map); with pairQuads they render untextured.
+    std::shared_ptr<TextureLibrary> textures;
 };
 
 // Sets the ground of `options` from a study's union bounds — the default
@@ -61,6 +66,17 @@ void FitGroundTo(SceneOptions &options, const Bounds3 &studyBounds);
 struct LeafShading {
     glm::vec3 albedo{0.8f};  // linear RGB reflectance in [0,1] (from the leaf's sRGB colour)
     uint32_t labelId = 0;    // 1-based index into Scene::Labels()
+    // Its colour map: an index into Scene::Textures(), -1 for none, and the map's
+    // placement (material.colormap.su/sv/tu/tv: uv' = scale · uv + offset).
+    int32_t texture = -1;
+    glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
+};
+
+// The uv set 0 of a textured triangle, and its level-0 texels per metre (how
+// finely the map is laid on it).
+struct TriangleUV {
+    glm::vec2 uv[3];
+    float texelsPerMetre = 0.0f;
 };
 
 // An Embree scene built from one or several geom::Models: one geometry holding
@@ -110,6 +126,10 @@ class Scene {
         return primId < primitiveLeaf_.size() ? primitiveLeaf_[primId] : kNoLeaf;
     }
     const std::vector<LeafShading> &Leaves() const { return leaves_; }
+    const std::vector<std::shared_ptr<const Texture>> &Textures() const { return textures_; }
+    // The uvs of model primitive `primId` (a triangle of a textured leaf); only
+    // meaningful when its leaf has a texture.
+    const TriangleUV &UVOfPrimitive(uint32_t primId) const { return triangleUV_[primId]; }
     // Label names; label id k is Labels()[k - 1].
     const std::vector<std::string> &Labels() const { return labels_; }
     // The id of `label`, or 0 when no leaf of the scene carries it.
@@ -145,7 +165,9 @@ class Scene {
     MeshView GatherMesh(std::span<const geom::Model *const> models);
     std::vector<uint32_t> ShadeLeaves(std::span<const geom::Model *const> models,
                                       std::map<std::string, uint32_t, std::less<>> &labelIds,
-                                      size_t triangleCount);
+                                      size_t triangleCount, const SceneOptions &options);
+    void TextureLeaf(const geom::Model &model, const geom::Leaf &leaf, size_t firstTriangle,
+                     size_t triangleCount, TextureLibrary &library, LeafShading &shading);
     void PairQuads(const uint32_t *indices, size_t triangleCount,
                    const std::vector<uint32_t> &triangleLeaf);
     void AttachModels(const Device &device, const MeshView &mesh, bool quads);
@@ -160,6 +182,8 @@ class Scene {
     size_t triangleCount_ = 0;
     std::vector<uint32_t> primitiveLeaf_;
     std::vector<LeafShading> leaves_;
+    std::vector<std::shared_ptr<const Texture>> textures_;
+    std::vector<TriangleUV> triangleUV_;  // one per triangle once a leaf is textured
     std::vector<std::string> labels_;
     // Owned copies of the mesh when it cannot be shared (several models, or no
     // padding after the last vertex), and the quad index buffer.

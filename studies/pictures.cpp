@@ -383,6 +383,8 @@ struct Renderer {
     out.device = render::Device::Create(&error);
     if (!out.device) return "cannot start Embree: " + error;
     render::FitGroundTo(out.sceneOptions, bounds);
+    // Every hypothesis's scene reads its colour maps from one library: each file once.
+    out.sceneOptions.textures = std::make_shared<render::TextureLibrary>();
     out.sceneOptions.labelOrder = st.maps;
     std::optional<render::View> view = render::ParseView(st.views.empty() ? "persp" : st.views[0]);
     render::Camera &camera = out.camera;

@@ -118,13 +118,7 @@ TEST(PathTracer, ByteIdenticalForOneAndTwoThreads) {
     opt.seed = 7;
     Camera cam = FrameView(ModelBounds(m), View::Perspective, 96.0f / 80.0f);
     auto renderWith = [&](int threads) {
-        Framebuffer fb;
-        tbb::task_arena arena(threads);
-        arena.execute([&] {
-            Scene scene(TestDevice(), m);
-            fb = Render(scene, cam, env, opt);
-        });
-        return fb;
+        return testmodels::RenderInArena(m, cam, env, opt, threads);
     };
     Framebuffer one = renderWith(1), two = renderWith(2);
     ASSERT_EQ(one.color.size(), two.color.size());

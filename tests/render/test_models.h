@@ -11,8 +11,11 @@
 #include <memory>
 #include <string>
 
+#include <tbb/task_arena.h>
+
 #include "core/geom/mesh.h"
 #include "render/device.h"
+#include "render/path_tracer.h"
 
 namespace coniectura::render::testmodels {
 
@@ -72,6 +75,18 @@ inline Device &TestDevice() {
     static std::unique_ptr<Device> device = Device::Create();
     if (!device) std::abort();
     return *device;
+}
+
+// `m` built into a scene and rendered inside an arena of `threads` threads.
+inline Framebuffer RenderInArena(const geom::Model &m, const Camera &cam, const Environment &env,
+                                 const RenderOptions &opt, int threads) {
+    Framebuffer fb;
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+        Scene scene(TestDevice(), m);
+        fb = Render(scene, cam, env, opt);
+    });
+    return fb;
 }
 
 // A fresh, empty scratch directory for one test, under a per-process root
