@@ -32,6 +32,9 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
     add_test(NAME assets COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/assets_check.py
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # The texture library (assets/textures/), reproduced by scripts/make_textures.py.
+    add_test(NAME textures COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/textures_check.py
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
 # The format of every C++ file (.clang-format) and the length of functions
