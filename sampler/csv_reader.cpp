@@ -188,9 +188,11 @@ std::optional<CsvTable> ParseCsv(std::string_view text, std::string_view file,
 }
 
 std::optional<CsvTable> ReadCsv(const std::string &path, base::DiagnosticSink &sink) {
-    std::optional<std::string> text = base::ReadFile(path);
+    std::string reason;
+    std::optional<std::string> text = base::ReadFile(path, &reason);
     if (!text) {
-        sink.Error(base::FileLoc{base::InternFileName(path), 0, 0}, "cannot read the table");
+        sink.Error(base::FileLoc{base::InternFileName(path), 0, 0},
+                   "cannot read the table: " + reason);
         return std::nullopt;
     }
     return ParseCsv(*text, path, sink);

@@ -240,9 +240,10 @@ void FeatureShapes(const json &f, const std::string &ptr, size_t i, const JsonLo
 std::optional<std::vector<eval::InitialShape>> LoadFootprints(const std::string &path,
                                                               base::DiagnosticSink &sink) {
     base::FileLoc fileLoc{base::InternFileName(path), 0, 0};
-    std::optional<std::string> text = base::ReadFile(path);
+    std::string reason;
+    std::optional<std::string> text = base::ReadFile(path, &reason);
     if (!text) {
-        sink.Error(fileLoc, "cannot read footprint file");
+        sink.Error(fileLoc, "cannot read footprint file: " + reason);
         return std::nullopt;
     }
     constexpr int kMaxNesting = 64;  // GeoJSON needs 6 (MultiPolygon coordinates in a feature)

@@ -305,12 +305,18 @@ std::string WriteGlb(const geom::Model &model) {
     return out;
 }
 
-std::string ExportGlb(const geom::Model &model, const std::string &path) {
+std::string ExportGlb(const geom::Model &model, const std::string &path, base::AtomicFiles &files) {
     if (std::string problem = CheckModel(model); !problem.empty())
         return "cannot export '" + path + "': " + problem;
     std::string bytes = WriteGlb(model);
     if (bytes.empty()) return "cannot export '" + path + "': the model exceeds the 4 GiB of GLB";
-    return base::WriteFileAtomic(path, bytes);
+    return files.Add(path, bytes);
+}
+
+std::string ExportGlb(const geom::Model &model, const std::string &path) {
+    base::AtomicFiles files;
+    std::string err = ExportGlb(model, path, files);
+    return err.empty() ? files.Commit() : err;
 }
 
 }  // namespace coniectura::exporter

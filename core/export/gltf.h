@@ -19,6 +19,7 @@
 
 #include <string>
 
+#include "core/base/file_util.h"
 #include "core/geom/mesh.h"
 
 namespace coniectura::exporter {
@@ -32,5 +33,8 @@ std::string WriteGlb(const geom::Model &model);
 // when the model fails CheckModel (nothing is written), is too large, or the file cannot
 // be written.
 [[nodiscard]] std::string ExportGlb(const geom::Model &model, const std::string &path);
+// The same, added to `files` (written with the command's other outputs).
+[[nodiscard]] std::string ExportGlb(const geom::Model &model, const std::string &path,
+                                    base::AtomicFiles &files);
 
 }  // namespace coniectura::exporter

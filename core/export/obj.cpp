@@ -139,15 +139,22 @@ std::string MtlPathFor(const std::string &objPath) {
     return std::filesystem::path(objPath).replace_extension(".mtl").string();
 }
 
-std::string ExportObj(const geom::Model &model, const std::string &objPath) {
+std::string ExportObj(const geom::Model &model, const std::string &objPath,
+                      base::AtomicFiles &out) {
     if (std::string problem = CheckModel(model); !problem.empty())
         return "cannot export '" + objPath + "': " + problem;
     std::string mtlPath = MtlPathFor(objPath);
     if (mtlPath == objPath)
         return "cannot export '" + objPath + "': the OBJ path must not end in .mtl";
     ObjFiles files = WriteObj(model, std::filesystem::path(mtlPath).filename().string());
-    if (std::string error = base::WriteFileAtomic(mtlPath, files.mtl); !error.empty()) return error;
-    return base::WriteFileAtomic(objPath, files.obj);
+    if (std::string error = out.Add(mtlPath, files.mtl); !error.empty()) return error;
+    return out.Add(objPath, files.obj);
+}
+
+std::string ExportObj(const geom::Model &model, const std::string &objPath) {
+    base::AtomicFiles files;
+    std::string err = ExportObj(model, objPath, files);
+    return err.empty() ? files.Commit() : err;
 }
 
 }  // namespace coniectura::exporter

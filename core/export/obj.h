@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "core/base/file_util.h"
 #include "core/geom/mesh.h"
 
 namespace coniectura::exporter {
@@ -29,9 +30,12 @@ ObjFiles WriteObj(const geom::Model &model, const std::string &mtlName);
 // ".mtl", or ".mtl" appended when it has none.
 std::string MtlPathFor(const std::string &objPath);
 
-// Writes `objPath` and MtlPathFor(objPath), each atomically, the MTL first so the OBJ never
-// names a missing file. Returns an error message ("" on success): when the model fails
-// CheckModel (nothing is written) or a file cannot be written.
+// Writes `objPath` and MtlPathFor(objPath) together (base::AtomicFiles): both or neither.
+// Returns an error message ("" on success): when the model fails CheckModel (nothing is
+// written) or a file cannot be written.
 [[nodiscard]] std::string ExportObj(const geom::Model &model, const std::string &objPath);
+// The same, added to `files` (written with the command's other outputs).
+[[nodiscard]] std::string ExportObj(const geom::Model &model, const std::string &objPath,
+                                    base::AtomicFiles &files);
 
 }  // namespace coniectura::exporter

@@ -491,10 +491,16 @@ std::string WriteX3d(const geom::Model &model) {
     return X3dWriter(model).Write();
 }
 
-std::string ExportX3d(const geom::Model &model, const std::string &path) {
+std::string ExportX3d(const geom::Model &model, const std::string &path, base::AtomicFiles &files) {
     if (std::string problem = CheckModel(model); !problem.empty())
         return "cannot export '" + path + "': " + problem;
-    return base::WriteFileAtomic(path, WriteX3d(model));
+    return files.Add(path, WriteX3d(model));
+}
+
+std::string ExportX3d(const geom::Model &model, const std::string &path) {
+    base::AtomicFiles files;
+    std::string err = ExportX3d(model, path, files);
+    return err.empty() ? files.Commit() : err;
 }
 
 }  // namespace coniectura::exporter

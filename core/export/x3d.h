@@ -36,6 +36,7 @@
 
 #include <string>
 
+#include "core/base/file_util.h"
 #include "core/geom/mesh.h"
 
 namespace coniectura::exporter {
@@ -47,5 +48,8 @@ std::string WriteX3d(const geom::Model &model);
 // Writes WriteX3d(model) to `path` atomically. Returns an error message ("" on success):
 // when the model fails CheckModel (nothing is written) or the file cannot be written.
 [[nodiscard]] std::string ExportX3d(const geom::Model &model, const std::string &path);
+// The same, added to `files` (written with the command's other outputs).
+[[nodiscard]] std::string ExportX3d(const geom::Model &model, const std::string &path,
+                                    base::AtomicFiles &files);
 
 }  // namespace coniectura::exporter
