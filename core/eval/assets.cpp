@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <tiny_gltf.h>
 #include <tiny_obj_loader.h>
 
+#include "core/base/file_util.h"
 #include "core/geom/primitives.h"
 
 namespace coniectura::eval {
@@ -82,9 +84,9 @@ bool Normalise(std::vector<std::vector<glm::dvec3>> faces, Asset &asset) {
 }
 
 // The first material an OBJ names (its MTL's Kd, d and map_Kd).
-void ObjMaterial(const tinyobj::ObjReader &reader, Asset &asset) {
-    const std::vector<tinyobj::material_t> &materials = reader.GetMaterials();
-    for (const tinyobj::shape_t &shape : reader.GetShapes()) {
+void ObjMaterial(const std::vector<tinyobj::shape_t> &shapes,
+                 const std::vector<tinyobj::material_t> &materials, Asset &asset) {
+    for (const tinyobj::shape_t &shape : shapes) {
         for (int id : shape.mesh.material_ids) {
             if (id < 0 || static_cast<size_t>(id) >= materials.size()) continue;
             const tinyobj::material_t &m = materials[id];
@@ -96,21 +98,111 @@ void ObjMaterial(const tinyobj::ObjReader &reader, Asset &asset) {
     }
 }
 
+// The files an asset names (an OBJ's MTL, a glTF's buffers and images) are
+// read as the asset itself: only inside the rule file's folder and the asset
+// roots (`roots`, canonical), only regular files within the input size limit.
+// A refused file is an error on the asset, never read.
+struct NamedFiles {
+    std::vector<fs::path> roots;
+    std::string error;  // the first refusal
+
+    // The file's bytes, or nothing: missing (`missing` set, no error), or
+    // refused (`error` set).
+    std::optional<std::string> Read(const fs::path &file, bool *missing = nullptr) {
+        std::error_code ec;
+        fs::path canonical = fs::weakly_canonical(file, ec);
+        bool inside = false;
+        for (const fs::path &root : roots) inside = inside || (!ec && Inside(canonical, root));
+        if (!inside) {
+            Refuse("'" + file.string() +
+                   "' lies outside the rule file's folder and the asset roots");
+            return std::nullopt;
+        }
+        if (!fs::exists(canonical, ec) && missing) {
+            *missing = true;
+            return std::nullopt;
+        }
+        std::string reason;
+        std::optional<std::string> bytes = base::ReadFile(canonical.string(), &reason);
+        if (!bytes) Refuse("cannot read '" + file.string() + "': " + reason);
+        return bytes;
+    }
+    void Refuse(const std::string &why) {
+        if (error.empty()) error = why;
+    }
+};
+
+// An OBJ's `mtllib` files, read through NamedFiles beside the OBJ.
+class MtlReader : public tinyobj::MaterialReader {
+  public:
+    MtlReader(fs::path dir, NamedFiles &files) : dir_(std::move(dir)), files_(files) {}
+    bool operator()(const std::string &matId, std::vector<tinyobj::material_t> *materials,
+                    std::map<std::string, int> *matMap, std::string *warn,
+                    std::string *err) override {
+        bool missing = false;
+        std::optional<std::string> text = files_.Read(dir_ / matId, &missing);
+        if (!text) {
+            if (missing && warn) *warn += "material file '" + matId + "' not found\n";
+            return false;
+        }
+        std::istringstream in(*text);
+        tinyobj::LoadMtl(matMap, materials, &in, warn, err);
+        return true;
+    }
+
+  private:
+    fs::path dir_;
+    NamedFiles &files_;
+};
+
+// Where an OBJ has a face of more than 255 vertices (tinyobj keeps a face's
+// vertex count in a byte): "line N: …", or "" when there is none.
+std::string LongObjFace(const std::string &text) {
+    std::istringstream in(text);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+        if (line.size() < 2 || line[0] != 'f' || (line[1] != ' ' && line[1] != '\t')) continue;
+        std::istringstream words(line.substr(1));
+        size_t count = 0;
+        for (std::string w; words >> w;) ++count;
+        if (count > 255) {
+            return "line " + std::to_string(n) + ": an OBJ face has " + std::to_string(count) +
+                   " vertices (at most 255 are supported: split the face)";
+        }
+    }
+    return {};
+}
+
 std::shared_ptr<const Asset> LoadObj(const std::string &path, const std::string &name,
-                                     std::string &error) {
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = false;
-    config.vertex_color = false;
-    config.mtl_search_path = fs::path(path).parent_path().string();
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
-        error = path + ": cannot read OBJ asset: " + reader.Error();
+                                     NamedFiles &files, std::string &error) {
+    std::optional<std::string> text = files.Read(path);
+    if (!text) {
+        error = path + ": cannot read OBJ asset: " + files.error;
+        return nullptr;
+    }
+    if (std::string longFace = LongObjFace(*text); !longFace.empty()) {
+        error = path + ":" + longFace;
+        return nullptr;
+    }
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    std::istringstream in(*text);
+    MtlReader mtl(fs::path(path).parent_path(), files);
+    bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl,
+                               /*triangulate=*/false, /*default_vcols_fallback=*/false);
+    if (!files.error.empty()) {
+        error = path + ": OBJ asset: " + files.error;
+        return nullptr;
+    }
+    if (!ok) {
+        error = path + ": cannot read OBJ asset: " + err;
         while (!error.empty() && (error.back() == '\n' || error.back() == '\r')) error.pop_back();
         return nullptr;
     }
-    const tinyobj::attrib_t &attrib = reader.GetAttrib();
     std::vector<std::vector<glm::dvec3>> faces;
-    for (const tinyobj::shape_t &shape : reader.GetShapes()) {
+    for (const tinyobj::shape_t &shape : shapes) {
         size_t offset = 0;
         for (unsigned char fv : shape.mesh.num_face_vertices) {
             std::vector<glm::dvec3> face;
@@ -138,7 +230,7 @@ std::shared_ptr<const Asset> LoadObj(const std::string &path, const std::string 
         error = path + ": OBJ vertex is not a finite number";
         return nullptr;
     }
-    ObjMaterial(reader, *asset);
+    ObjMaterial(shapes, materials, *asset);
     return asset;
 }
 
@@ -338,14 +430,44 @@ bool SkipImage(tinygltf::Image *, const int, std::string *, std::string *, int, 
     return true;
 }
 
+// tinygltf's file access, through NamedFiles (user data).
+bool GltfFileExists(const std::string &file, void *) {
+    std::error_code ec;
+    return fs::exists(file, ec);  // ReadFile then refuses what it must not read
+}
+// Paths are taken as written: no `~` or $VAR expansion.
+std::string GltfExpandPath(const std::string &file, void *) {
+    return file;
+}
+bool GltfReadFile(std::vector<unsigned char> *out, std::string *err, const std::string &file,
+                  void *files) {
+    std::optional<std::string> bytes = static_cast<NamedFiles *>(files)->Read(file);
+    if (!bytes) {
+        if (err) *err += static_cast<NamedFiles *>(files)->error + "\n";
+        return false;
+    }
+    out->assign(bytes->begin(), bytes->end());
+    return true;
+}
+bool GltfWriteFile(std::string *err, const std::string &, const std::vector<unsigned char> &,
+                   void *) {
+    if (err) *err += "assets are never written\n";
+    return false;
+}
+
 std::shared_ptr<const Asset> LoadGltf(const std::string &path, const std::string &name, bool binary,
-                                      std::string &error) {
+                                      NamedFiles &files, std::string &error) {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(SkipImage, nullptr);
+    loader.SetFsCallbacks({GltfFileExists, GltfExpandPath, GltfReadFile, GltfWriteFile, &files});
     tinygltf::Model model;
     std::string err, warn;
     bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                      : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!files.error.empty()) {
+        error = path + ": glTF asset: " + files.error;
+        return nullptr;
+    }
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
         error = path + ": cannot read glTF asset: " + (err.empty() ? "malformed file" : err);
@@ -388,10 +510,14 @@ std::string Lower(std::string s) {
 }  // namespace
 
 std::shared_ptr<const Asset> LoadAssetFile(const std::string &path, const std::string &name,
+                                           const std::vector<std::string> &roots,
                                            std::string &error) {
+    NamedFiles files;
+    std::error_code ec;
+    for (const std::string &r : roots) files.roots.push_back(fs::weakly_canonical(r, ec));
     std::string ext = Lower(fs::path(path).extension().string());
-    if (ext == ".glb" || ext == ".gltf") return LoadGltf(path, name, ext == ".glb", error);
-    if (ext == ".obj") return LoadObj(path, name, error);
+    if (ext == ".glb" || ext == ".gltf") return LoadGltf(path, name, ext == ".glb", files, error);
+    if (ext == ".obj") return LoadObj(path, name, files, error);
     error = path + ": '" + ext +
             "' assets are not supported yet (CGA reference: i() reads OBJ, glTF, COLLADA, FBX, "
             "USD, DWG; Coniectura reads .obj, .glb and .gltf)";
@@ -462,7 +588,10 @@ AssetLibrary::Lookup AssetLibrary::Get(const std::string &written,
             for (const auto &[k, l] : assets_) {
                 if (l.asset && l.asset->path == resolved) out.asset = l.asset;
             }
-            if (!out.asset) out.asset = LoadAssetFile(resolved, written, out.error);
+            std::vector<std::string> bases = roots_;
+            if (!objectDatabase_.empty()) bases.push_back(objectDatabase_);
+            bases.insert(bases.begin(), ruleDir.empty() ? "." : ruleDir);
+            if (!out.asset) out.asset = LoadAssetFile(resolved, written, bases, out.error);
         }
     }
     return assets_.emplace(key, std::move(out)).first->second;

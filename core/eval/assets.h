@@ -29,9 +29,13 @@ namespace coniectura::eval {
 // set ("file: …", with the line where the reader says) when the file is
 // unreadable, malformed or has no faces.
 // `name` is the path as written in the rules, recorded in exports so that
-// they do not depend on where the project is checked out.
+// they do not depend on where the project is checked out. The files the
+// asset names (MTL, glTF buffers and images) must lie in `roots` (the rule
+// file's folder and the asset roots) and be regular files within
+// base::kMaxInputFileBytes, as the asset itself, or the asset is refused.
 [[nodiscard]] std::shared_ptr<const Asset> LoadAssetFile(const std::string &path,
                                                          const std::string &name,
+                                                         const std::vector<std::string> &roots,
                                                          std::string &error);
 
 // The built-in asset `name` ("builtin:cube", "builtin:cube:notex"), or

@@ -617,7 +617,8 @@ std::optional<Program> Compiler::Run(const lang::Module &main) {
         program_.sourceHash =
             base::HashCombine(program_.sourceHash, base::HashString("style " + units_[0].style));
     }
-    // A file imported twice cites its rules once (its attrs once per alias).
+    // A file imported twice cites its rules once (its attrs once per module:
+    // imports with other overrides are modules of their own).
     std::set<std::string> cited;
     for (const Unit &unit : units_) {
         std::error_code ec;
@@ -879,21 +880,23 @@ std::optional<Program> CompileModule(const lang::Module &module, base::Diagnosti
 
 std::optional<Program> LoadProgram(const std::string &path, base::DiagnosticSink &sink,
                                    const CompileOptions &options) {
-    std::error_code dirError;
-    std::optional<std::string> text;
-    if (!fs::is_directory(path, dirError)) text = base::ReadFile(path);
+    std::string reason;
+    std::optional<std::string> text = base::ReadFile(path, &reason);
     if (!text) {
         std::error_code ec;
         std::string resolved = fs::absolute(path, ec).lexically_normal().string();
-        std::FILE *f = std::fopen(path.c_str(), "rb");
-        std::string reason = f ? "read error" : std::strerror(errno);
-        if (f) std::fclose(f);
-        if (fs::is_directory(path, ec)) reason = "is a directory";
         sink.Error(base::FileLoc{base::InternFileName(path), 0, 0},
                    "cannot read rule file '" + resolved + "': " + reason);
         return std::nullopt;
     }
     lang::Module module = lang::ParseRecovering(*text, path, sink);
+    if (module.complete && module.decls.empty()) {
+        sink.Error(base::FileLoc{base::InternFileName(path), 1, 1},
+                   text->empty() ? "the rule file is empty: expected a rule"
+                                 : "the rule file holds no declaration (only a byte-order mark, "
+                                   "white space or comments): expected a rule");
+        return std::nullopt;
+    }
     if (!module.complete || options.syntaxOnly) {
         // Imports must still parse for a syntax check to be complete, and
         // missing ones are reported even when the file has syntax errors.

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "core/base/file_util.h"
 #include "core/base/hash.h"
 #include "core/eval/compiler.h"
 #include "core/lang/parser.h"
@@ -18,31 +19,6 @@
 namespace coniectura::eval::compile_detail {
 
 namespace {
-
-// The whole file, or nothing with the operating system's reason.
-std::optional<std::string> ReadWithReason(const fs::path &path, std::string &reason) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        reason = "is a directory";
-        return std::nullopt;
-    }
-    std::FILE *f = std::fopen(path.c_str(), "rb");
-    if (!f) {
-        reason = std::strerror(errno);
-        return std::nullopt;
-    }
-    std::string text;
-    char buf[65536];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-    bool failed = std::ferror(f) != 0;
-    std::fclose(f);
-    if (failed) {
-        reason = "read error";
-        return std::nullopt;
-    }
-    return text;
-}
 
 // The project a rule file belongs to: the nearest folder above it holding a
 // `.project` file (a CityEngine project), else the parent of the nearest
@@ -63,15 +39,22 @@ fs::path ProjectRoot(const fs::path &dir) {
 // Where CityEngine's asset search looks for `written` from a file in `dir`:
 // `/Project/…` in the workspace (then as an absolute path); a relative path
 // beside the importing file, then in its project, then in the workspace
-// (`Project/rules/x.cga`).
+// (`Project/rules/x.cga`). `roots` gets the folders an import may be read
+// from: the importing file's, its project, the workspace and `assetRoots`.
 std::vector<fs::path> ImportCandidates(const std::string &written, const fs::path &dir,
-                                       const std::string &workspaceOption) {
+                                       const std::string &workspaceOption,
+                                       const std::vector<std::string> &assetRoots,
+                                       std::vector<fs::path> &roots) {
     std::error_code ec;
     fs::path here = fs::absolute(dir.empty() ? fs::path(".") : dir, ec).lexically_normal();
     fs::path project = ProjectRoot(here);
     fs::path workspace = !workspaceOption.empty() ? fs::path(workspaceOption)
                          : !project.empty()       ? project.parent_path()
                                                   : fs::path();
+    for (const fs::path &r : {here, project, workspace}) {
+        if (!r.empty()) roots.push_back(fs::weakly_canonical(r, ec));
+    }
+    for (const std::string &r : assetRoots) roots.push_back(fs::weakly_canonical(r, ec));
     std::vector<fs::path> out;
     // Kept as joined (the first one is the path locations show), compared
     // normalised (and absolute) so that no place is tried twice.
@@ -95,28 +78,60 @@ std::vector<fs::path> ImportCandidates(const std::string &written, const fs::pat
     return out;
 }
 
-// The first of the candidates for `written` that reads, its text in `text`;
-// nothing with every place looked and its reason in `looked`.
-std::optional<fs::path> FindImport(const std::string &written, const fs::path &dir,
-                                   const std::string &workspace, std::string &text,
-                                   std::string &looked) {
-    for (const fs::path &c : ImportCandidates(written, dir, workspace)) {
+// Whether `p` (canonical) lies in one of `roots` (canonical).
+bool InsideAny(const fs::path &p, const std::vector<fs::path> &roots) {
+    for (const fs::path &root : roots) {
+        auto r = root.begin(), q = p.begin();
+        while (r != root.end() && q != p.end() && *q == *r) ++r, ++q;
+        if (r == root.end()) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+// The first of the candidates for `written` that lies inside the roots and
+// reads, its text in `text`; nothing with every place looked and its reason
+// in `looked`.
+std::optional<fs::path> Compiler::FindImport(const std::string &written, const fs::path &dir,
+                                             std::string &text, std::string &looked) const {
+    std::vector<fs::path> roots;
+    std::vector<fs::path> candidates =
+        ImportCandidates(written, dir, options_.workspace, options_.assetRoots, roots);
+    for (const fs::path &c : candidates) {
+        std::error_code ec;
+        std::string shown = fs::absolute(c, ec).lexically_normal().string();
         std::string reason;
-        if (std::optional<std::string> t = ReadWithReason(c, reason)) {
+        if (!fs::exists(c, ec)) {
+            reason = std::strerror(ENOENT);
+        } else if (!InsideAny(fs::weakly_canonical(c, ec), roots)) {
+            reason =
+                "outside the importing file's folder, its project, the workspace and the "
+                "asset roots";
+        } else if (std::optional<std::string> t = base::ReadFile(c.string(), &reason)) {
             text = std::move(*t);
             return c;
         }
-        std::error_code ec;
-        looked += (looked.empty() ? "" : "; ") + fs::absolute(c, ec).lexically_normal().string() +
-                  " (" + reason + ")";
+        looked += (looked.empty() ? "" : "; ") + shown + " (" + reason + ")";
     }
     return std::nullopt;
 }
+
+namespace {
 
 // The key of an import in Unit::imports: its alias, or for `import "f.cga"`
 // the quoted path (never a name, so never found by a qualified lookup).
 std::string ImportKey(const lang::Decl &d) {
     return d.name.empty() ? "\"" + d.text + "\"" : d.name;
+}
+
+// An import's overrides as written (`a = 1, b`): imports of one file differ
+// in them or share a unit.
+std::string OverridesText(const lang::Decl &d) {
+    std::string out;
+    for (const lang::ImportOverride &o : d.overrides)
+        out += o.name + (o.value ? "=" + lang::Print(*o.value) : "") + ",";
+    return out;
 }
 
 // Which namespace a declaration's name lives in, for style redefinitions:
@@ -222,10 +237,32 @@ int32_t Compiler::LoadUnit(const lang::Module &module, const std::string &prefix
     unit.decls =
         ActiveDecls(module, style, FileLoc{base::InternFileName(module.path), 0, 0}, sink_);
     units_.push_back(std::move(unit));
+    std::error_code ec;
+    // The main file is on the chain of files being loaded as its imports are.
+    if (depth == 0) loading_.insert(fs::weakly_canonical(module.path, ec).string());
     for (const lang::Decl &d : module.decls) {
         if (d.kind == lang::Decl::Kind::Import) LoadImport(d, id, depth);
     }
     return id;
+}
+
+// The style an import is loaded in: the importer's (`own`) when the
+// imported file has it and the import statement lists it (if it lists
+// styles); else the default. Reports listed styles the file lacks.
+std::string Compiler::ImportStyle(const lang::Decl &d, const lang::Module &parsed,
+                                  const std::string &own) {
+    auto hasStyle = [&](const std::string &st) {
+        for (const lang::Decl &x : parsed.decls) {
+            if (x.kind == lang::Decl::Kind::Style && x.name == st) return true;
+        }
+        return st == "Default";
+    };
+    for (const std::string &st : d.styles) {
+        if (!hasStyle(st)) sink_.Error(d.loc, "'" + d.text + "' has no style '" + st + "'");
+    }
+    bool listed =
+        d.styles.empty() || std::find(d.styles.begin(), d.styles.end(), own) != d.styles.end();
+    return !own.empty() && listed && hasStyle(own) ? own : "";
 }
 
 void Compiler::LoadImport(const lang::Decl &d, int32_t id, int depth) {
@@ -237,44 +274,55 @@ void Compiler::LoadImport(const lang::Decl &d, int32_t id, int depth) {
         return;
     }
     std::string text, looked;
-    std::optional<fs::path> found =
-        FindImport(d.text, units_[id].dir, options_.workspace, text, looked);
+    std::optional<fs::path> found = FindImport(d.text, units_[id].dir, text, looked);
     if (!found) {
         sink_.Error(d.loc, "cannot read imported file '" + d.text + "': looked in " + looked);
         return;
     }
     fs::path path = *found;
     std::string canonical = fs::weakly_canonical(path).string();
-    if (depth > 16 || loading_.count(canonical)) {
+    if (loading_.count(canonical)) {
         sink_.Error(d.loc, "import of '" + d.text + "' forms a cycle");
         return;
     }
-    program_.sourceHash = base::HashCombine(program_.sourceHash, base::HashString(text));
-    lang::Module parsed = lang::ParseRecovering(text, path.string(), sink_);
-    if (!parsed.complete) {
-        CheckImportsExist(parsed);
+    if (depth >= kMaxImportDepth) {
+        sink_.Error(d.loc, "import of '" + d.text + "' is nested deeper than " +
+                               std::to_string(kMaxImportDepth) + " imports");
         return;
     }
-    // The importer's style reaches the import when the import has it (and
-    // the import statement lists it, if it lists styles).
-    auto hasStyle = [&](const std::string &st) {
-        for (const lang::Decl &x : parsed.decls) {
-            if (x.kind == lang::Decl::Kind::Style && x.name == st) return true;
+    auto [parsedIt, firstRead] = parsedImports_.try_emplace(canonical);
+    if (firstRead) {
+        parsedIt->second.textHash = base::HashString(text);
+        program_.importedFiles.push_back(canonical);
+        lang::Module parsed = lang::ParseRecovering(text, path.string(), sink_);
+        if (!parsed.complete) {
+            CheckImportsExist(parsed);
+        } else {
+            imported_.push_back(std::make_unique<lang::Module>(std::move(parsed)));
+            parsedIt->second.module = imported_.back().get();
         }
-        return st == "Default";
-    };
-    for (const std::string &st : d.styles) {
-        if (!hasStyle(st)) sink_.Error(d.loc, "'" + d.text + "' has no style '" + st + "'");
     }
-    const std::string &own = units_[id].style;
-    bool listed =
-        d.styles.empty() || std::find(d.styles.begin(), d.styles.end(), own) != d.styles.end();
-    std::string style = !own.empty() && listed && hasStyle(own) ? own : "";
-    imported_.push_back(std::make_unique<lang::Module>(std::move(parsed)));
-    loading_.insert(canonical);
-    std::string prefix = units_[id].prefix + (d.name.empty() ? "" : d.name + ".");
-    int32_t child = LoadUnit(*imported_.back(), prefix, depth + 1, style);
-    loading_.erase(canonical);
+    program_.sourceHash = base::HashCombine(program_.sourceHash, parsedIt->second.textHash);
+    const lang::Module *parsed = parsedIt->second.module;
+    if (!parsed) return;  // reported where it was first read
+    std::string style = ImportStyle(d, *parsed, units_[id].style);
+    std::string shareKey = canonical + '\n' + style + '\n' + std::to_string(id) + '\n' +
+                           (d.overrideParens ? "(" : "") + OverridesText(d);
+    int32_t child = -1;
+    if (auto shared = sharedUnits_.find(shareKey); shared != sharedUnits_.end()) {
+        child = shared->second;
+    } else {
+        if (units_.size() >= kMaxImportUnits) {
+            sink_.Error(d.loc, "import of '" + d.text + "': the imports expand to more than " +
+                                   std::to_string(kMaxImportUnits) + " modules");
+            return;
+        }
+        loading_.insert(canonical);
+        std::string prefix = units_[id].prefix + (d.name.empty() ? "" : d.name + ".");
+        child = LoadUnit(*parsed, prefix, depth + 1, style);
+        loading_.erase(canonical);
+        sharedUnits_.emplace(shareKey, child);
+    }
     units_[id].imports[key] = child;
     if (d.name.empty()) units_[id].unprefixed.push_back(child);
     Unit &c = units_[child];
@@ -291,7 +339,7 @@ void Compiler::CheckImportsExist(const lang::Module &module) {
     for (const lang::Decl &d : module.decls) {
         if (d.kind != lang::Decl::Kind::Import) continue;
         std::string text, looked;
-        bool found = FindImport(d.text, dir, options_.workspace, text, looked).has_value();
+        bool found = FindImport(d.text, dir, text, looked).has_value();
         if (!found) {
             sink_.Error(d.loc, "cannot read imported file '" + d.text + "': looked in " + looked);
         }

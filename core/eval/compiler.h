@@ -23,6 +23,12 @@
 namespace coniectura::eval::compile_detail {
 
 namespace fs = std::filesystem;
+
+// Imports nest at most this deep (main file → import → … : 16 imports).
+inline constexpr int kMaxImportDepth = 16;
+// A program holds at most this many units (the main file and its imports,
+// shared ones counted once).
+inline constexpr size_t kMaxImportUnits = 4096;
 using lang::Expr;
 using lang::SuccessorItem;
 
@@ -98,6 +104,10 @@ class Compiler {
     int32_t LoadUnit(const lang::Module &module, const std::string &prefix, int depth,
                      const std::string &style = "");
     void LoadImport(const lang::Decl &d, int32_t id, int depth);
+    std::string ImportStyle(const lang::Decl &d, const lang::Module &parsed,
+                            const std::string &own);
+    std::optional<fs::path> FindImport(const std::string &written, const fs::path &dir,
+                                       std::string &text, std::string &looked) const;
     void CheckImportsExist(const lang::Module &module);
     std::optional<int32_t> QualifiedTarget(const lang::Decl &d, int32_t u, std::string &name);
     void Declare(int32_t unit);
@@ -145,6 +155,17 @@ class Compiler {
     std::map<std::string, int32_t> symbolIds_;
     std::map<std::string, int32_t> assetIds_;
     std::set<std::string> loading_;
+    // Each imported file is read and parsed once (canonical path -> its
+    // module, null when it did not parse; the hash of its text), and imports
+    // of one file by one importer with the same style and overrides share a
+    // unit ("canonical\nstyle\nimporter\noverrides" -> unit): a file
+    // imported 4 times by each of 12 files is 12 units, not 4^12.
+    struct ParsedImport {
+        const lang::Module *module = nullptr;
+        uint64_t textHash = 0;
+    };
+    std::map<std::string, ParsedImport> parsedImports_;
+    std::map<std::string, int32_t> sharedUnits_;
     std::string firstRule_;
     std::map<int32_t, int32_t> propagated_;  // imported attr slot -> importer's slot
     std::set<int32_t> overridden_;           // attr slots set by `import a (x = …)`

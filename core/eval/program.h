@@ -296,8 +296,9 @@ struct Citation {
 };
 
 struct Program {
-    std::string path;         // the main rule file
-    uint64_t sourceHash = 0;  // hash of every source file's bytes, in load order
+    std::string path;                        // the main rule file
+    uint64_t sourceHash = 0;                 // hash of every source file's bytes, in load order
+    std::vector<std::string> importedFiles;  // canonical paths, each once, in load order
     std::vector<CRule> rules;
     std::vector<CFunction> functions;
     std::vector<CAttr> attrs;  // attrs and consts, declaration order

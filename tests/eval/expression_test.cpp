@@ -162,11 +162,11 @@ TEST(Citations, ComeFromTheMainFileAndItsImports) {
         got.push_back(c.subject + " | " + c.text + " | " +
                       fs::path(c.loc.ToString()).filename().string());
     }
-    // The file imported twice: its attr under each alias, its rule once.
+    // The file imported twice is one module: cited once, under its first alias.
     std::vector<std::string> want = {
         "w | survey 2019 | main.cga:3:1",           "w | 50%: trench 4 | main.cga:5:5",
         "vit.ratio | Vitruvius VI.3 | lib.cga:1:1", "Hall | the hall | lib.cga:4:1",
-        "Hall | 70%: most often | lib.cga:5:5",     "again.ratio | Vitruvius VI.3 | lib.cga:1:1",
+        "Hall | 70%: most often | lib.cga:5:5",
     };
     EXPECT_EQ(got, want);
     fs::remove_all(dir);
