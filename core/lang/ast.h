@@ -226,6 +226,12 @@ struct Decl {
     // comment, annotation or head) from the previous declaration. False for the
     // first declaration.
     bool blankLineBefore = false;
+    // The declaration as written, from its first annotation or its head to
+    // the end of its last line (trailing white space dropped), when comments
+    // inside it have no place in the tree (`// the door bay` between two
+    // parts of a split): the printer prints it unchanged, so no comment is
+    // lost. Empty otherwise.
+    std::string verbatim;
 };
 
 struct Module {
@@ -236,8 +242,8 @@ struct Module {
     // whether a blank line separates them from the last declaration.
     std::vector<std::string> endCommentsAsWritten;
     bool blankLineBeforeEndComments = false;
-    // Comments the tree has no place for (inside a declaration, neither at the
-    // end of its first line nor of a stochastic or case branch): printing
+    // Comments the tree has no place for, outside every declaration's text
+    // (a declaration holding one keeps its text: Decl::verbatim): printing
     // would drop them, so `coniectura fmt` refuses the file. Not compared by
     // lang::StructurallyEqual (they are source positions).
     std::vector<FileLoc> unkeptComments;

@@ -60,8 +60,9 @@ class Parser {
     // location the parser makes is placed there.
     Parser(std::string_view source, std::string_view path, base::DiagnosticSink &sink,
            const FileLoc *origin = nullptr)
-        : lexed_(LexAll(source, path)), toks_(lexed_.tokens), sink_(sink) {
+        : source_(source), lexed_(LexAll(source, path)), toks_(lexed_.tokens), sink_(sink) {
         if (origin) {
+            placed_ = true;
             for (Token &t : lexed_.tokens) t.loc = Placed(t.loc, *origin);
             for (base::Diagnostic &d : lexed_.errors) d.loc = Placed(d.loc, *origin);
             for (Comment &c : lexed_.comments) {
@@ -100,7 +101,8 @@ class Parser {
             Claim(i, module.endComments, module.endCommentsAsWritten, lastLine);
         }
         for (size_t i = 0; i < claimed_.size(); ++i) {
-            if (!claimed_[i]) module.unkeptComments.push_back(lexed_.comments[i].loc);
+            if (!claimed_[i] && !KeepVerbatim(module, lexed_.comments[i]))
+                module.unkeptComments.push_back(lexed_.comments[i].loc);
         }
         module.complete = errors_ == 0;
         return module;
@@ -403,6 +405,53 @@ class Parser {
             !(Check(K::Identifier) && Cur().firstOnLine))
             ReportStray(&d);
         module.decls.push_back(std::move(d));
+        declTokens_.emplace_back(first, pos_ - 1);
+    }
+
+    // Lines `from` … `to` (1-based) of the source, each without trailing
+    // white space, joined by '\n'.
+    std::string SourceLines(int32_t from, int32_t to) const {
+        std::string out;
+        size_t at = 0;
+        for (int32_t line = 1; line <= to && at <= source_.size(); ++line) {
+            size_t end = source_.find('\n', at);
+            if (end == std::string_view::npos) end = source_.size();
+            if (line >= from) {
+                std::string_view text = source_.substr(at, end - at);
+                while (!text.empty() &&
+                       (text.back() == ' ' || text.back() == '\t' || text.back() == '\r'))
+                    text.remove_suffix(1);
+                if (line == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+                out += (line > from ? "\n" : "") + std::string(text);
+            }
+            at = end + 1;
+        }
+        return out;
+    }
+
+    // A comment the tree has no place for, inside declaration `d` of the
+    // module: the declaration is kept as written (Decl::verbatim). False
+    // when the comment lies inside none.
+    bool KeepVerbatim(Module &module, const Comment &c) {
+        if (placed_) return false;
+        for (size_t k = 0; k < declTokens_.size() && k < module.decls.size(); ++k) {
+            auto [first, last] = declTokens_[k];
+            // Between its tokens, or after its last one on that token's line.
+            bool within = c.nextToken > first &&
+                          (c.nextToken <= last ||
+                           (c.nextToken == last + 1 && c.loc.line == toks_[last].loc.line));
+            if (!within) continue;
+            Decl &d = module.decls[k];
+            if (d.verbatim.empty()) {
+                int32_t end = EndLineOf(last);
+                const Token &t = toks_[last];
+                int32_t tokenEnd = t.loc.line + static_cast<int32_t>(
+                                                    std::count(t.text.begin(), t.text.end(), '\n'));
+                d.verbatim = SourceLines(toks_[first].loc.line, std::max(end, tokenEnd));
+            }
+            return true;
+        }
+        return false;
     }
 
     // A token that cannot start a declaration, nor continue `after` (if any).
@@ -1022,8 +1071,12 @@ class Parser {
         return e;
     }
 
+    std::string_view source_;
+    bool placed_ = false;  // locations moved to an origin: no verbatim text
     LexedFile lexed_;
     const std::vector<Token> &toks_;
+    // Per declaration of the module: its first and last token.
+    std::vector<std::pair<size_t, size_t>> declTokens_;
     base::DiagnosticSink &sink_;
     std::vector<bool> claimed_;  // per comment: attached somewhere
     size_t pos_ = 0;

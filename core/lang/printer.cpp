@@ -296,6 +296,12 @@ class Printer {
             out_ += '\n';
         }
         CommentLines(d.leadingComments, d.leadingCommentsAsWritten);
+        if (!d.verbatim.empty()) {  // comments inside it: as written
+            EndLine();
+            out_ += d.verbatim + "\n";
+            needNewline_ = false;
+            return;
+        }
         for (const Annotation &a : d.annotations) {
             out_ += '@' + a.name;
             if (a.hasParens) {

@@ -625,21 +625,27 @@ TEST(Parser, CommentsAsWrittenAndBlankLines) {
     EXPECT_TRUE(packed.blankLineBeforeEndComments);
 }
 
-// Comments inside a declaration that no node holds are listed (fmt refuses
-// to drop them); those it keeps are not.
-TEST(Parser, UnkeptCommentsAreListed) {
+// A declaration with comments inside that no node holds is kept as written
+// (Decl::verbatim, so fmt loses none); those without keep no text.
+TEST(Parser, DeclarationsWithInnerCommentsKeepTheirText) {
     Module m = ParseOk(
         "A --> B // kept: the first line\n"
         "    // inside the successor\n"
-        "    C // at the end of a later line\n"
+        "    C // at the end of a later line  \n"
         "R --> 30%: D // kept: a branch\n"
         "    else: f(1, /* in the arguments */ 2)\n"
+        "S --> T\n"
         "// kept: the end\n");
-    ASSERT_EQ(m.unkeptComments.size(), 3u);
-    EXPECT_EQ(m.unkeptComments[0].line, 2);
-    EXPECT_EQ(m.unkeptComments[1].line, 3);
-    EXPECT_EQ(m.unkeptComments[2].line, 5);
-    EXPECT_EQ(m.unkeptComments[2].col, 16);
+    EXPECT_TRUE(m.unkeptComments.empty());
+    ASSERT_EQ(m.decls.size(), 3u);
+    EXPECT_EQ(m.decls[0].verbatim,
+              "A --> B // kept: the first line\n"
+              "    // inside the successor\n"
+              "    C // at the end of a later line");
+    EXPECT_EQ(m.decls[1].verbatim,
+              "R --> 30%: D // kept: a branch\n"
+              "    else: f(1, /* in the arguments */ 2)");
+    EXPECT_EQ(m.decls[2].verbatim, "");
     EXPECT_TRUE(ParseOk("// a\nattr a = 1 // b\n/* c */\n").unkeptComments.empty());
 }
 
