@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <type_traits>
 
@@ -23,6 +24,7 @@
 #include "core/export/x3d.h"
 #include "core/lang/parser.h"
 #include "core/lang/printer.h"
+#include "render/camera.h"
 #include "render/image.h"
 #include "render/plan_image.h"
 #include "sampler/compare.h"
@@ -107,6 +109,7 @@ Study CommandStudy(const InputOptions &o, const std::string &command, base::Diag
     st.name = command;
     st.rules = o.rules;
     st.start = o.start;
+    st.startLoc = {base::InternFileName("--start " + o.start), 1, 1};
     st.lot = o.lot;
     st.mass = o.mass;
     st.footprints = o.footprints;
@@ -148,9 +151,10 @@ Study CommandStudy(const InputOptions &o, const std::string &command, base::Diag
 
 [[nodiscard]] int Format(const std::string &file, bool inPlace, bool check) {
     base::DiagnosticSink sink;
-    std::optional<std::string> text = base::ReadFile(file);
+    std::string reason;
+    std::optional<std::string> text = base::ReadFile(file, &reason);
     if (!text) {
-        std::cerr << file << ": error: cannot read file\n";
+        std::cerr << file << ": error: cannot read file: " << reason << "\n";
         return kExitData;
     }
     std::optional<lang::Module> m = lang::Parse(*text, file, sink);
@@ -193,30 +197,76 @@ struct DeriveArgs {
 };
 
 // One file per house: plan.svg, then plan-2.svg, plan-3.svg, … for more.
-[[nodiscard]] std::string WritePlans(const std::vector<geom::FloorPlan> &plans,
-                                     const std::string &path) {
+[[nodiscard]] std::vector<std::string> PlanPaths(size_t houses, const std::string &path) {
+    std::vector<std::string> out;
+    if (path.empty()) return out;
     std::filesystem::path p(path);
-    for (size_t i = 0; i < plans.size(); ++i) {
+    for (size_t i = 0; i < houses; ++i) {
         std::filesystem::path file = p;
         if (i > 0) {
             file.replace_filename(p.stem().string() + "-" + std::to_string(i + 1) +
                                   p.extension().string());
         }
+        out.push_back(file.string());
+    }
+    return out;
+}
+
+// The plans, added to `files` (PlanPaths names them).
+[[nodiscard]] std::string WritePlans(const std::vector<geom::FloorPlan> &plans,
+                                     const std::string &path, base::AtomicFiles &files) {
+    std::vector<std::string> paths = PlanPaths(plans.size(), path);
+    for (size_t i = 0; i < plans.size(); ++i) {
         std::string err;
-        if (p.extension() == ".svg") {
+        if (std::filesystem::path(path).extension() == ".svg") {
             exporter::PlanSvgOptions o;
             o.title = plans[i].rooms.empty()
                           ? ""
                           : plans[i].rooms[0].key.substr(0, plans[i].rooms[0].key.find('/'));
-            err = base::WriteFileAtomic(file.string(), exporter::PlanSvg(plans[i], o));
+            err = files.Add(paths[i], exporter::PlanSvg(plans[i], o));
         } else {
             render::PlanImageOptions o;
             o.width = o.height = 1024;
             std::string textError;
             render::Image8 image = render::DrawPlan(plans[i], o, nullptr, &textError);
-            err = textError.empty() ? render::WritePng(file.string(), image) : textError;
+            std::vector<uint8_t> png;
+            err = textError.empty() ? render::EncodePng(image, png) : textError;
+            if (err.empty())
+                err = files.Add(
+                    paths[i],
+                    std::string_view(reinterpret_cast<const char *>(png.data()), png.size()));
         }
         if (!err.empty()) return err;
+    }
+    return {};
+}
+
+// Why a command must not write `outputs`: one of them is one of its inputs
+// (the rule file, an import, the footprints, an asset) or two are the same
+// file; "" when they are all distinct new files.
+[[nodiscard]] std::string OutputClash(const Prepared &p, const std::vector<std::string> &outputs) {
+    namespace fs = std::filesystem;
+    auto canonical = [](const std::string &path) {
+        std::error_code ec;
+        fs::path c = fs::weakly_canonical(path, ec);
+        return ec ? fs::absolute(path, ec).lexically_normal().string() : c.string();
+    };
+    std::map<std::string, std::string> inputs;  // canonical -> what it is
+    inputs[canonical(p.program.path)] = "the rule file";
+    for (const std::string &f : p.program.importedFiles) inputs[canonical(f)] = "an imported file";
+    if (!p.study.footprints.empty()) inputs[canonical(p.study.footprints)] = "the footprint file";
+    for (const auto &asset : p.program.assets) {
+        if (asset && asset->path.rfind("builtin:", 0) != 0)
+            inputs[canonical(asset->path)] = "an asset";
+    }
+    std::map<std::string, std::string> seen;
+    for (const std::string &out : outputs) {
+        std::string c = canonical(out);
+        if (auto in = inputs.find(c); in != inputs.end())
+            return "the output '" + out + "' is " + in->second + " (it would be overwritten)";
+        if (auto twice = seen.find(c); twice != seen.end())
+            return "two outputs are the same file: '" + twice->second + "' and '" + out + "'";
+        seen.emplace(c, out);
     }
     return {};
 }
@@ -253,13 +303,22 @@ struct DeriveArgs {
                      "lot or footprint)\n";
         return kExitData;
     }
-    std::string err = ext == ".glb"   ? exporter::ExportGlb(r.model, a.output)
-                      : ext == ".obj" ? exporter::ExportObj(r.model, a.output)
-                                      : exporter::ExportX3d(r.model, a.output);
-    if (err.empty() && !a.leaves.empty()) {
-        err = base::WriteFileAtomic(a.leaves, exporter::LeavesJson(r.model));
+    std::vector<std::string> outputs = {a.output};
+    if (ext == ".obj") outputs.push_back(exporter::MtlPathFor(a.output));
+    if (!a.leaves.empty()) outputs.push_back(a.leaves);
+    for (const std::string &plan : PlanPaths(r.plans.size(), a.plan)) outputs.push_back(plan);
+    if (std::string clash = OutputClash(*p, outputs); !clash.empty()) {
+        std::cerr << "coniectura derive: " << clash << '\n';
+        return kExitUsage;
     }
-    if (err.empty() && !a.plan.empty()) err = WritePlans(r.plans, a.plan);
+    // Every output or none: a failure leaves no model without its leaves.
+    base::AtomicFiles files;
+    std::string err = ext == ".glb"   ? exporter::ExportGlb(r.model, a.output, files)
+                      : ext == ".obj" ? exporter::ExportObj(r.model, a.output, files)
+                                      : exporter::ExportX3d(r.model, a.output, files);
+    if (err.empty() && !a.leaves.empty()) err = files.Add(a.leaves, exporter::LeavesJson(r.model));
+    if (err.empty() && !a.plan.empty()) err = WritePlans(r.plans, a.plan, files);
+    if (err.empty()) err = files.Commit();
     if (!err.empty()) {
         std::cerr << "coniectura derive: " << err << '\n';
         return kExitIo;
@@ -523,6 +582,19 @@ struct RenderArgs {
         for (int i = 0; i < 3; ++i) st.eye[i] = e[i], st.target[i] = t[i];
         st.fov = ra.fov;
         st.orthoHeight = ra.ortho;
+        // A camera that cannot be is bad usage (64), found before any work.
+        render::Camera camera;
+        camera.eye = glm::vec3(e[0], e[1], e[2]);
+        camera.target = glm::vec3(t[0], t[1], t[2]);
+        camera.up = glm::vec3(0, 1, 0);
+        camera.projection =
+            ra.ortho > 0 ? render::Projection::Orthographic : render::Projection::Perspective;
+        camera.fovY = static_cast<float>(ra.fov);
+        camera.orthoHeight = static_cast<float>(ra.ortho > 0 ? ra.ortho : 10);
+        if (std::string bad = render::ValidateCamera(camera); !bad.empty()) {
+            std::cerr << "coniectura render: --eye/--target: " << bad << '\n';
+            return kExitUsage;
+        }
     }
     std::optional<Prepared> p = PrepareCommand(std::move(st), sink);
     if (!p) return kExitData;
@@ -536,6 +608,20 @@ struct FileArgs {
     std::string file, style, workspace;
     bool syntaxOnly = false, inPlace = false, check = false;
 };
+
+// --seed: a whole number from 0 to 2^64 - 1, read exactly (CLI11 alone
+// saturates a larger one to the maximum and goes on).
+CLI::Validator SeedRange() {
+    return CLI::Validator(
+        [](std::string &text) -> std::string {
+            uint64_t v = 0;
+            const char *end = text.data() + text.size();
+            auto [ptr, ec] = std::from_chars(text.data(), end, v);
+            if (ec == std::errc() && ptr == end) return {};
+            return "Value " + text + " not in range 0 to 18446744073709551615";
+        },
+        "SEED");
+}
 
 CLI::App *AddCheckCommand(CLI::App &app, FileArgs &a) {
     CLI::App *check = app.add_subcommand("check", "check a rule file (exit 65 on errors)");
@@ -557,7 +643,7 @@ CLI::App *AddFmtCommand(CLI::App &app, FileArgs &a) {
 CLI::App *AddDeriveCommand(CLI::App &app, DeriveArgs &d) {
     CLI::App *derive = app.add_subcommand("derive", "derive one hypothesis and export it");
     AddInputOptions(*derive, d.inputs);
-    derive->add_option("--seed", d.seed, "sample seed");
+    derive->add_option("--seed", d.seed, "sample seed")->check(SeedRange());
     derive->add_option("-o,--output", d.output, "output model (.glb, .obj or .x3d)")->required();
     derive->add_option("--leaves", d.leaves, "also write one JSON record per leaf");
     derive->add_option("--plan", d.plan, "also write the floor plan of each house (.svg or .png)");
@@ -569,7 +655,7 @@ CLI::App *AddSampleCommand(CLI::App &app, SampleArgs &sa) {
     AddInputOptions(*sample, sa.inputs);
     sample->add_option("--n", sa.n, "accepted hypotheses wanted")
         ->check(CLI::Range(int64_t{1}, int64_t{100'000'000}));
-    sample->add_option("--seed", sa.seed, "study seed");
+    sample->add_option("--seed", sa.seed, "study seed")->check(SeedRange());
     sample->add_option("--threads", sa.threads, "threads (default: all cores)")
         ->check(CLI::Range(0, 1024));
     sample->add_option("--require", sa.require,
@@ -586,7 +672,7 @@ CLI::App *AddRenderCommand(CLI::App &app, RenderArgs &ra) {
                                           "contact sheet, label maps");
     AddInputOptions(*render, ra.inputs);
     render->add_option("--n", ra.n, "hypotheses")->check(CLI::Range(int64_t{1}, int64_t{100000}));
-    render->add_option("--seed", ra.seed, "study seed");
+    render->add_option("--seed", ra.seed, "study seed")->check(SeedRange());
     render->add_option("--threads", ra.threads, "threads (default: all cores)")
         ->check(CLI::Range(0, 1024));
     render->add_option("--size", ra.size, "thumbnail size in pixels")->check(CLI::Range(16, 4096));

@@ -1,10 +1,13 @@
 #include "studies/study_file.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 
 #include <toml++/toml.h>
+
+#include "core/base/file_util.h"
 
 namespace coniectura::studies {
 
@@ -105,12 +108,25 @@ class Reader {
         }
     }
 
-    void Range(const toml::table &t, const char *key, int64_t value, int64_t lo, int64_t hi) {
+    // Reports an integer `key` outside [lo, hi], as written (before any
+    // narrowing to its field's type).
+    void Range(const toml::table &t, const char *key, int64_t lo, int64_t hi) {
         const toml::node *n = t.get(key);
-        if (n && (value < lo || value > hi)) {
+        std::optional<int64_t> value = n && n->is_integer() ? n->value<int64_t>() : std::nullopt;
+        if (value && (*value < lo || *value > hi)) {
             sink_.Error(Loc(*n), std::string("'") + key + "' must be between " +
                                      std::to_string(lo) + " and " + std::to_string(hi));
         }
+    }
+
+    // Reports, at `key`, a `path` that is no readable input file (missing,
+    // a directory, a device, over the size limit).
+    void InputFile(const toml::table &t, const char *key, const std::string &path,
+                   const char *what) {
+        const toml::node *n = t.get(key);
+        if (!n || path.empty()) return;
+        if (std::string why = base::InputFileProblem(path); !why.empty())
+            sink_.Error(Loc(*n), std::string("cannot read ") + what + " '" + path + "': " + why);
     }
 
     std::string_view file_;
@@ -147,6 +163,7 @@ void ReadStudySection(const toml::table &study, Reader &r, Study &s) {
     r.Get(study, "question", s.question, "a string");
     r.Get(study, "rules", s.rules, "a path string");
     r.Get(study, "start", s.start, "a rule name");
+    if (const toml::node *n = study.get("start")) s.startLoc = r.Loc(*n);
     r.Get(study, "seed", s.seed, "an integer");
     r.Get(study, "n", s.n, "an integer");
     r.Get(study, "threads", s.threads, "an integer");
@@ -154,20 +171,29 @@ void ReadStudySection(const toml::table &study, Reader &r, Study &s) {
     r.Strings(study, "asset_roots", s.assetRoots);
     r.Get(study, "style", s.style, "a style name");
     r.Get(study, "workspace", s.workspace, "a folder path string");
-    r.Range(study, "n", s.n, 1, 100'000'000);
-    r.Range(study, "threads", s.threads, 0, 1024);
-    r.Range(study, "chunk", s.chunk, 256, 1'048'576);
+    r.Range(study, "n", 1, 100'000'000);
+    r.Range(study, "threads", 0, 1024);
+    r.Range(study, "chunk", 256, 1'048'576);
     if (const toml::node *c = study.get("chunk"); c && s.chunk % 256 != 0) {
         sink.Error(r.Loc(*c), "'chunk' must be a multiple of 256");
     }
     if (s.rules.empty()) sink.Error(r.Loc(study), "[study] needs 'rules', the rule file");
+    // The name is the output folder's (out/<name>): a plain folder name.
+    const toml::node *nameNode = study.get("name");
+    base::FileLoc nameLoc = nameNode ? r.Loc(*nameNode) : r.Loc(study);
     for (char c : s.name) {
         if (!(isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
-            sink.Error(r.Loc(study), "'name' may hold letters, digits, '_', '-' and '.' only");
+            sink.Error(nameLoc, "'name' may hold letters, digits, '_', '-' and '.' only");
             break;
         }
     }
+    if (nameNode && (s.name.empty() || s.name.find_first_not_of('.') == std::string::npos)) {
+        sink.Error(nameLoc,
+                   "'name' must be a plain folder name (not empty, '.' or '..'): it "
+                   "names the output folder out/<name>");
+    }
     s.rules = Resolve(s, s.rules);
+    r.InputFile(study, "rules", s.rules, "rule file");
     for (std::string &a : s.assetRoots) a = Resolve(s, a);
     s.workspace = Resolve(s, s.workspace);
 }
@@ -182,6 +208,10 @@ void ReadShapes(const toml::table &shapes, Reader &r, Study &s) {
     int given = !s.lot.empty() + !s.mass.empty() + !s.footprints.empty();
     if (given > 1) sink.Error(r.Loc(shapes), "[shapes] takes one of lot, mass, footprints");
     s.footprints = Resolve(s, s.footprints);
+    r.InputFile(shapes, "footprints", s.footprints, "footprint file");
+    for (const char *key : {"footprints", "mass", "lot"}) {
+        if (const toml::node *n = shapes.get(key)) s.shapesLoc = r.Loc(*n);
+    }
 }
 
 // [attrs]: name = a number, a bool or an expression string.
@@ -241,9 +271,9 @@ void ReadRender(const toml::table &render, Reader &r, Study &s) {
     r.Get(render, "size", size, "an integer");
     r.Get(render, "spp", spp, "an integer");
     r.Get(render, "thumbnails", thumbs, "an integer");
-    r.Range(render, "size", size, 16, 4096);
-    r.Range(render, "spp", spp, 1, 4096);
-    r.Range(render, "thumbnails", thumbs, 0, 10000);
+    r.Range(render, "size", 16, 4096);
+    r.Range(render, "spp", 1, 4096);
+    r.Range(render, "thumbnails", 0, 10000);
     s.size = static_cast<int>(size);
     s.spp = static_cast<int>(spp);
     s.thumbnails = static_cast<int>(thumbs);
@@ -268,7 +298,7 @@ void ReadExport(const toml::table &ex, Reader &r, Study &s) {
     r.Keys(ex, "[export]", {"first", "modal", "typical", "formats"});
     int64_t first = 0;
     r.Get(ex, "first", first, "an integer");
-    r.Range(ex, "first", first, 0, 10000);
+    r.Range(ex, "first", 0, 10000);
     s.exportFirst = static_cast<int>(first);
     r.Get(ex, "modal", s.exportModal, "true or false");
     r.Get(ex, "typical", s.exportTypical, "true or false");
@@ -297,17 +327,20 @@ std::optional<Study> LoadStudy(const std::string &path, base::DiagnosticSink &si
     s.path = path;
     s.dir = fs::path(path).parent_path().string();
     s.name = fs::path(path).stem().string();
+    std::string reason;
+    std::optional<std::string> text = base::ReadFile(path, &reason);
+    if (!text) {
+        sink.Error({base::InternFileName(path), 0, 0}, "cannot read study file: " + reason);
+        return std::nullopt;
+    }
     toml::table root;
     try {
-        root = toml::parse_file(path);
+        root = toml::parse(*text, path);
     } catch (const toml::parse_error &e) {
         const auto &b = e.source().begin;
-        std::string what(e.description());
         sink.Error({base::InternFileName(path), static_cast<int32_t>(b.line),
                     static_cast<int32_t>(b.column)},
-                   what.find("File could not be opened") != std::string::npos
-                       ? "cannot read study file"
-                       : "invalid TOML: " + what);
+                   "invalid TOML: " + std::string(e.description()));
         return std::nullopt;
     }
     Reader r(path, sink);

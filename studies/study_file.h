@@ -29,12 +29,14 @@ struct Study {
     std::string name, title, question;
     std::string rules;  // resolved path
     std::string start;
+    base::FileLoc startLoc;  // where `start` is written
     uint64_t seed = 0;
     int64_t n = 1000;
     int threads = 0;
     int64_t chunk = 1024;  // samples per resumable chunk (a multiple of 256)
     // Initial shapes: exactly one of these.
     std::string lot, mass, footprints;
+    base::FileLoc shapesLoc;  // where the given lot, mass or footprints is written
     std::vector<std::string> assetRoots;
     std::string style;      // the rule file's style ("" the default)
     std::string workspace;  // CityEngine workspace for `/Project/…` imports

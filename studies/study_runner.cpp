@@ -1,8 +1,10 @@
 #include "studies/study_runner.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -159,12 +161,13 @@ std::optional<Prepared> PrepareStudy(Study study, base::DiagnosticSink &sink) {
     if (!program) return std::nullopt;
     p.program = std::move(*program);
     if (!p.study.start.empty() && p.program.FindRule(p.study.start, 0) < 0) {
-        sink.Error({base::InternFileName(p.study.path), 0, 0},
-                   "start rule '" + p.study.start + "' is not a rule without parameters of " +
-                       p.study.rules);
+        base::FileLoc at = p.study.startLoc.Valid()
+                               ? p.study.startLoc
+                               : base::FileLoc{base::InternFileName(p.study.path), 0, 0};
+        sink.Error(at, "start rule '" + p.study.start + "' is not a rule without parameters of " +
+                           p.study.rules);
     }
-    ShapeSpec spec{
-        p.study.lot, p.study.mass, p.study.footprints, {base::InternFileName(studyPath), 0, 0}};
+    ShapeSpec spec{p.study.lot, p.study.mass, p.study.footprints, p.study.shapesLoc};
     std::optional<std::vector<eval::InitialShape>> shapes = MakeInitialShapes(spec, sink);
     std::vector<AttrSpec> attrs;
     for (const AttrSetting &a : p.study.attrs)
@@ -316,14 +319,17 @@ nlohmann::ordered_json Provenance(const Prepared &p, const RunOptions &options,
     return prov;
 }
 
-// Runs (or resumes) the comparison study into out/<its name> and compares it
-// with the study's output in `dir`: the rows in `comparison`, comparison.csv
-// written (its error in `err`). Returns an exit code: 0 when it ran.
+// Runs (or resumes) the comparison study into out/<its name> (with -o DIR,
+// into DIR/compared-<its name>: nothing is written outside the folder asked
+// for) and compares it with the study's output in `dir`: the rows in
+// `comparison`, comparison.csv written (its error in `err`). Returns an exit
+// code: 0 when it ran.
 [[nodiscard]] int RunComparison(const Prepared &other, const RunOptions &options,
                                 const std::string &dir,
                                 std::vector<sampler::ComparisonRow> &comparison, std::string &err) {
     RunOptions o = options;
-    o.output = "out/" + other.study.name;
+    o.output =
+        options.output.empty() ? "out/" + other.study.name : dir + "/compared-" + other.study.name;
     o.resume = true;
     o.json = false;
     if (int code = RunStudy(other.study.path, o); code != 0) return code;
@@ -342,10 +348,33 @@ nlohmann::ordered_json Provenance(const Prepared &p, const RunOptions &options,
 // resumed run or a shard (shards of one study may share it), which may only
 // continue chunks of the same inputs. Records the inputs' fingerprint and the
 // study's path (for `study merge`). Returns 0 or the exit code.
+// Removes the temporaries (`*.tmp.<pid>`, base::AtomicFiles) a killed run
+// left in `dir` and its chunk folder: those of processes no longer running
+// (a shard running beside may share the folder).
+void RemoveStrayTemporaries(const std::string &dir) {
+    for (const std::string &folder : {dir, dir + "/.chunks"}) {
+        std::error_code ec;
+        for (const fs::directory_entry &e : fs::directory_iterator(folder, ec)) {
+            std::string name = e.path().filename().string();
+            size_t at = name.rfind(".tmp.");
+            if (at == std::string::npos || !e.is_regular_file(ec)) continue;
+            std::string digits = name.substr(at + 5);
+            if (digits.empty() || digits.size() > 9 ||
+                digits.find_first_not_of("0123456789") != std::string::npos)
+                continue;
+            pid_t pid = static_cast<pid_t>(std::stol(digits));
+            if (pid == ::getpid() || (::kill(pid, 0) != 0 && errno == ESRCH)) {
+                fs::remove(e.path(), ec);
+            }
+        }
+    }
+}
+
 int OpenChunkFolder(const Prepared &p, const std::string &dir, const RunOptions &options) {
     std::error_code ec;
     std::string chunks = dir + "/.chunks";
     std::string fingerprintPath = chunks + "/fingerprint";
+    RemoveStrayTemporaries(dir);
     if (options.resume || options.shardCount > 0) {
         std::optional<std::string> fp = base::ReadFile(fingerprintPath);
         if (fp && *fp != p.fingerprint + "\n") {

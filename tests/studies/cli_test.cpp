@@ -185,7 +185,7 @@ TEST_F(Cli, EveryCommandReportsTheSameBadInputAlike) {
         {rules + " --set '=4'", "--set =4:1:1: error: expected name=value\n"},
         {rules + " --set h", "--set h:1:1: error: expected name=value\n"},
         {rules + " --start Nope",
-         "<command line>: error: start rule 'Nope' is not a rule without parameters of " + rules +
+         "--start Nope:1:1: error: start rule 'Nope' is not a rule without parameters of " + rules +
              "\n"},
         {rules + " --mass 1x0x1", "<command line>: error: mass "},
         {broken, broken + ":2:"},
@@ -326,16 +326,27 @@ TEST_F(Cli, FmtRoundTripsTheShippedRules) {
 }
 
 // fmt never drops a comment: one it has no place for stops it, with where.
-TEST_F(Cli, FmtRefusesToDropAComment) {
-    std::string f = Write("c.cga", "A -->\n    // the mass\n    extrude(3) B\n");
-    std::string before = *coniectura::base::ReadFile(f);
-    for (const char *mode : {"fmt ", "fmt -i ", "fmt --check "}) {
-        Result r = Coniectura(mode + f);
-        EXPECT_EQ(r.code, 65) << mode;
-        EXPECT_NE(r.output.find("c.cga:2:5: error: fmt would drop this comment"), std::string::npos)
-            << r.output;
-    }
-    EXPECT_EQ(*coniectura::base::ReadFile(f), before);
+// A declaration with comments inside is kept as written: fmt -i loses none.
+TEST_F(Cli, FmtKeepsCommentsInsideRuleBodies) {
+    const std::string text =
+        "attr w   =  2\n"
+        "Facade -->\n"
+        "    split(x){ 1 : Wall\n"
+        "        // the door bay\n"
+        "        | 2 : Door /* keep */ | 1 : Wall }\n"
+        "Wall --> X.\n";
+    std::string f = Write("c.cga", text);
+    Result r = Coniectura("fmt -i " + f);
+    EXPECT_EQ(r.code, 0) << r.output;
+    std::string after = *coniectura::base::ReadFile(f);
+    EXPECT_EQ(after,
+              "attr w = 2\n"
+              "Facade -->\n"
+              "    split(x){ 1 : Wall\n"
+              "        // the door bay\n"
+              "        | 2 : Door /* keep */ | 1 : Wall }\n"
+              "Wall --> X.\n");
+    EXPECT_EQ(Coniectura("fmt --check " + f).code, 0);
 }
 
 TEST_F(Cli, GltfPassesTheKhronosValidator) {
