@@ -1,6 +1,7 @@
 #include "core/export/texture_files.h"
 
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 namespace coniectura::exporter {
@@ -21,15 +22,17 @@ std::string TextureFiles::NameFor(const std::string &path) {
 }
 
 std::string CopyTextures(const std::vector<std::pair<std::string, std::string>> &files,
-                         const std::string &dir) {
+                         const std::string &dir, base::AtomicFiles &out) {
     namespace fs = std::filesystem;
     for (const auto &[source, name] : files) {
         const fs::path to = fs::path(dir) / name;
         std::error_code ec;
         fs::create_directories(to.parent_path(), ec);
-        if (!ec) fs::copy_file(source, to, fs::copy_options::overwrite_existing, ec);
-        if (ec)
-            return "cannot copy texture '" + source + "' to '" + to.string() + "': " + ec.message();
+        if (ec) return "cannot make '" + to.parent_path().string() + "': " + ec.message();
+        std::string reason;
+        std::optional<std::string> bytes = base::ReadFile(source, &reason);
+        if (!bytes) return "cannot copy texture '" + source + "': " + reason;
+        if (std::string error = out.Add(to.string(), *bytes); !error.empty()) return error;
     }
     return {};
 }

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/file_util.h"
+
 namespace coniectura::exporter {
 
 class TextureFiles {
@@ -22,9 +24,11 @@ class TextureFiles {
     std::vector<std::pair<std::string, std::string>> files_;
 };
 
-// Copies every file of `files` to `dir`/<its name>, making folders. Returns an error
-// message, "" on success.
+// Adds a copy of every file of `files` as `dir`/<its name> to `out` (making the folders),
+// so the images appear together with the export or not at all. Returns an error message,
+// "" on success.
 [[nodiscard]] std::string CopyTextures(
-    const std::vector<std::pair<std::string, std::string>> &files, const std::string &dir);
+    const std::vector<std::pair<std::string, std::string>> &files, const std::string &dir,
+    base::AtomicFiles &out);
 
 }  // namespace coniectura::exporter

@@ -554,14 +554,20 @@ std::string WriteX3d(const geom::Model &model,
     return text;
 }
 
-std::string ExportX3d(const geom::Model &model, const std::string &path) {
+std::string ExportX3d(const geom::Model &model, const std::string &path, base::AtomicFiles &files) {
     if (std::string problem = CheckModel(model); !problem.empty())
         return "cannot export '" + path + "': " + problem;
     std::vector<std::pair<std::string, std::string>> textures;
     std::string text = WriteX3d(model, &textures);
     std::string dir = std::filesystem::path(path).parent_path().string();
-    if (std::string error = CopyTextures(textures, dir); !error.empty()) return error;
-    return base::WriteFileAtomic(path, text);
+    if (std::string error = CopyTextures(textures, dir, files); !error.empty()) return error;
+    return files.Add(path, text);
+}
+
+std::string ExportX3d(const geom::Model &model, const std::string &path) {
+    base::AtomicFiles files;
+    std::string err = ExportX3d(model, path, files);
+    return err.empty() ? files.Commit() : err;
 }
 
 }  // namespace coniectura::exporter

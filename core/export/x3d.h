@@ -38,6 +38,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/file_util.h"
 #include "core/geom/mesh.h"
 
 namespace coniectura::exporter {
@@ -55,5 +56,8 @@ std::string WriteX3d(const geom::Model &model,
 // message ("" on success): when the model fails CheckModel (nothing is written) or the file cannot
 // be written.
 [[nodiscard]] std::string ExportX3d(const geom::Model &model, const std::string &path);
+// The same, added to `files` (written with the command's other outputs).
+[[nodiscard]] std::string ExportX3d(const geom::Model &model, const std::string &path,
+                                    base::AtomicFiles &files);
 
 }  // namespace coniectura::exporter
