@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_util.h"
+#include "node_check.h"
 #include "report_fixture.h"
 #include "reports/report.h"
 #include "sampler/compare.h"
@@ -27,26 +28,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-std::string Chromium() {
-    const char *env = std::getenv("CHROMIUM");
-    return env && *env ? env : "/usr/bin/chromium";
-}
+using testing::Chromium;
+using Check = testing::NodeCheck;
 
-// Why the browser check cannot run here, or "" when it can.
 std::string MissingTool() {
-    if (std::system("command -v node >/dev/null 2>&1") != 0) {
-        return "node not found: install Node.js (scripts/install-deps.sh), then run "
-               "scripts/node-tools.sh";
-    }
-    if (!fs::exists(Chromium())) {
-        return "Chromium not found at " + Chromium() +
-               ": install Debian's chromium (apt-get install -y chromium, or "
-               "scripts/install-deps.sh) or set CHROMIUM";
-    }
-    if (!fs::exists(fs::path(CONIECTURA_SOURCE_DIR) / "tools/node/node_modules/playwright-core")) {
-        return "playwright-core is not installed in tools/node: run scripts/node-tools.sh";
-    }
-    return "";
+    return testing::MissingNodeTool();
 }
 
 // The page objects of a PDF: "/Type /Page" (with or without the space) not
@@ -62,30 +48,12 @@ size_t PageObjects(const std::string &pdf) {
     return n;
 }
 
-struct Check {
-    int status = -1;
-    nlohmann::json result;
-    std::string output;  // stdout and stderr, for failure messages
-};
-
 Check RunCheck(const std::string &report, const std::string &screenshot,
                const std::string &fullPage, const std::string &extra = "") {
-    std::string script = (fs::path(CONIECTURA_SOURCE_DIR) / "tools/node/report-check.mjs").string();
-    std::string err = screenshot + ".stderr";
-    std::string cmd = "node '" + script + "' '" + report + "' --screenshot '" + screenshot +
-                      "' --full-page '" + fullPage + "' --chromium '" + Chromium() + "' " + extra +
-                      " 2>'" + err + "'";
-    Check c;
-    FILE *pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return c;
-    char buf[4096];
-    for (size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) c.output.append(buf, n);
-    int status = ::pclose(pipe);
-    c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    c.output += base::ReadFile(err).value_or("");
-    std::string json = c.output.substr(0, c.output.rfind('}') + 1);
-    c.result = nlohmann::json::parse(json, nullptr, false);
-    return c;
+    return testing::RunNodeCheck(
+        "report-check.mjs", report,
+        "--screenshot '" + screenshot + "' --full-page '" + fullPage + "' " + extra,
+        screenshot + ".stderr");
 }
 
 // A report of the rich study with a contact sheet, two frequency maps and a

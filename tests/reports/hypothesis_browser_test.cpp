@@ -17,6 +17,7 @@
 
 #include "core/base/file_util.h"
 #include "core/eval/interpreter.h"
+#include "node_check.h"
 #include "report_fixture.h"
 #include "reports/browser.h"
 #include "reports/html.h"
@@ -179,46 +180,18 @@ TEST(HypothesisBrowser, CarriesQuantisedMeshesElementRunsFrequenciesSourcesAndAt
 
 // ---- in headless Chromium ----
 
-std::string Chromium() {
-    const char *env = std::getenv("CHROMIUM");
-    return env && *env ? env : "/usr/bin/chromium";
-}
+using Check = testing::NodeCheck;
 
 std::string MissingTool() {
-    if (std::system("command -v node >/dev/null 2>&1") != 0) {
-        return "node not found: install Node.js (scripts/install-deps.sh), then run "
-               "scripts/node-tools.sh";
-    }
-    if (!fs::exists(Chromium())) return "Chromium not found at " + Chromium() + ": set CHROMIUM";
-    if (!fs::exists(fs::path(CONIECTURA_SOURCE_DIR) / "tools/node/node_modules/playwright-core"))
-        return "playwright-core is not installed in tools/node: run scripts/node-tools.sh";
+    if (std::string missing = testing::MissingNodeTool(); !missing.empty()) return missing;
     if (!fs::exists(ThreeBundlePath()))
         return "no three.js bundle at " + ThreeBundlePath() + ": run scripts/node-tools.sh";
     return "";
 }
 
-struct Check {
-    int status = -1;
-    nlohmann::json result;
-    std::string output;
-};
-
 Check RunBrowserCheck(const std::string &report, const std::string &screenshot) {
-    std::string script =
-        (fs::path(CONIECTURA_SOURCE_DIR) / "tools/node/browser-check.mjs").string();
-    std::string err = screenshot + ".stderr";
-    std::string cmd = "node '" + script + "' '" + report + "' --screenshot '" + screenshot +
-                      "' --chromium '" + Chromium() + "' 2>'" + err + "'";
-    Check c;
-    FILE *pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return c;
-    char buf[4096];
-    for (size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) c.output.append(buf, n);
-    int status = ::pclose(pipe);
-    c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    c.output += base::ReadFile(err).value_or("");
-    c.result = nlohmann::json::parse(c.output.substr(0, c.output.rfind('}') + 1), nullptr, false);
-    return c;
+    return testing::RunNodeCheck("browser-check.mjs", report, "--screenshot '" + screenshot + "'",
+                                 screenshot + ".stderr");
 }
 
 // The first `count` accepted hypotheses of the rich study, re-derived from

@@ -13,32 +13,14 @@
 //
 // Usage: node tools/node/browser-check.mjs REPORT.html [--screenshot FILE.png]
 //        [--chromium PATH]
-import { chromium } from 'playwright-core';
-import { existsSync } from 'node:fs';
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { launchChromium, parseCheckArgs, pixelStats, watchPage } from './check-common.mjs';
 
-function usage(message) {
-    if (message) console.error(`browser-check: ${message}`);
-    console.error('usage: node browser-check.mjs REPORT.html [--screenshot FILE.png] [--chromium PATH]');
-    process.exit(2);
-}
-
-const args = process.argv.slice(2);
-const options = { screenshot: '', chromium: process.env.CHROMIUM || '/usr/bin/chromium' };
-let report = '';
-for (let i = 0; i < args.length; i++) {
-    const a = args[i];
-    if (a === '--screenshot') options.screenshot = args[++i] ?? usage('--screenshot needs a file');
-    else if (a === '--chromium') options.chromium = args[++i] ?? usage('--chromium needs a path');
-    else if (a.startsWith('--')) usage(`unknown option ${a}`);
-    else if (!report) report = a;
-    else usage('one report at a time');
-}
-if (!report) usage('no report given');
-if (!existsSync(report)) usage(`cannot read '${report}'`);
-if (!existsSync(options.chromium)) usage(`no browser at '${options.chromium}'`);
+const { report, options } = parseCheckArgs(
+    'browser-check', 'node browser-check.mjs REPORT.html [--screenshot FILE.png] [--chromium PATH]',
+    { '--screenshot': 'screenshot' });
 
 const result = {
     report: path.resolve(report),
@@ -54,75 +36,13 @@ const result = {
     failures: [],
 };
 
-let browser;
-try {
-    browser = await chromium.launch({
-        executablePath: options.chromium,
-        args: ['--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-               '--disable-background-networking', '--no-first-run', '--disable-component-update',
-               '--disable-sync'],
-    });
-} catch (e) {
-    console.error(`browser-check: cannot start ${options.chromium}: ${e.message}`);
-    process.exit(2);
-}
-
-// Pixel statistics of a PNG, and the share of pixels that differ from another
-// (quantised to 4 bits a channel), decoded in a blank page.
-async function pixels(context, png, other) {
-    const probe = await context.newPage();
-    const stats = await probe.evaluate(async ([a, b]) => {
-        const decode = async (url) => {
-            const img = new Image();
-            img.src = url;
-            await img.decode();
-            const c = document.createElement('canvas');
-            c.width = img.naturalWidth;
-            c.height = img.naturalHeight;
-            const g = c.getContext('2d');
-            g.drawImage(img, 0, 0);
-            return g.getImageData(0, 0, c.width, c.height).data;
-        };
-        const px = await decode(a);
-        const counts = new Map();
-        for (let i = 0; i < px.length; i += 4) {
-            const key = (px[i] >> 4) << 8 | (px[i + 1] >> 4) << 4 | (px[i + 2] >> 4);
-            counts.set(key, (counts.get(key) || 0) + 1);
-        }
-        const total = px.length / 4;
-        const out = { colours: counts.size,
-                      foregroundFraction: (total - Math.max(...counts.values())) / total };
-        if (b) {
-            const qx = await decode(b);
-            let differ = 0;
-            for (let i = 0; i < px.length; i += 4) {
-                if ((px[i] >> 4) !== (qx[i] >> 4) || (px[i + 1] >> 4) !== (qx[i + 1] >> 4) ||
-                    (px[i + 2] >> 4) !== (qx[i + 2] >> 4)) differ++;
-            }
-            out.differingFraction = qx.length === px.length ? differ / total : 1;
-        }
-        return out;
-    }, ['data:image/png;base64,' + png.toString('base64'),
-        other ? 'data:image/png;base64,' + other.toString('base64') : '']);
-    await probe.close();
-    return stats;
-}
+const browser = await launchChromium('browser-check', options.chromium,
+                                     ['--use-angle=swiftshader', '--enable-unsafe-swiftshader']);
 
 try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     const page = await context.newPage();
-    page.on('console', (msg) => {
-        if (msg.type() === 'error') {
-            result.consoleErrors.push(`${msg.text()} (${msg.location().url || 'page'}:${msg.location().lineNumber})`);
-        }
-    });
-    page.on('pageerror', (e) => result.pageErrors.push(String(e && e.stack || e)));
-    await page.route('**/*', (route) => {
-        const url = route.request().url();
-        if (url.startsWith('file:') || url.startsWith('data:')) return route.continue();
-        result.blockedRequests.push(url);
-        return route.abort();
-    });
+    await watchPage(page, result);
     await page.goto(pathToFileURL(path.resolve(report)).href, { waitUntil: 'load' });
     // Started, or gave up saying why (a note in place of the canvas).
     await page.waitForFunction(() => window.coniecturaBrowser ||
@@ -137,7 +57,7 @@ try {
 
     const first = await shot();
     if (options.screenshot) await writeFile(options.screenshot, first);
-    result.canvas = { ...(await pixels(context, first)), state: await state() };
+    result.canvas = { ...(await pixelStats(context, first)), state: await state() };
 
     // Next: another hypothesis, another picture.
     const before = await state();
@@ -145,7 +65,7 @@ try {
     const after = await state();
     const second = await shot();
     result.next = { before: before.sample, after: after.sample, at: after.at,
-                    differingFraction: (await pixels(context, second, first)).differingFraction };
+                    differingFraction: (await pixelStats(context, second, first)).differingFraction };
 
     // A click on an element in view shows its key.
     const point = await page.evaluate(() => window.coniecturaBrowser.clickablePoint());
@@ -162,7 +82,7 @@ try {
     const labelShot = await shot();
     await page.selectOption('#hb [data-hb="colour"]', 'frequency');
     result.frequency.differingFraction =
-        (await pixels(context, await shot(), labelShot)).differingFraction;
+        (await pixelStats(context, await shot(), labelShot)).differingFraction;
 
     // Filter by the first attr that varies, its first value: fewer hypotheses.
     const columns = (await state()).columns;

@@ -17,37 +17,17 @@
 // Usage: node tools/node/report-check.mjs REPORT.html [--screenshot FILE.png]
 //        [--full-page FILE.png] [--layout-shots DIR] [--self-contained] [--chromium PATH]
 // The browser is Debian's chromium (/usr/bin/chromium, or $CHROMIUM, or --chromium).
-import { chromium } from 'playwright-core';
-import { existsSync } from 'node:fs';
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { launchChromium, parseCheckArgs, pixelStats, watchPage } from './check-common.mjs';
 
-function usage(message) {
-    if (message) console.error(`report-check: ${message}`);
-    console.error('usage: node report-check.mjs REPORT.html [--screenshot FILE.png] ' +
-                  '[--full-page FILE.png] [--chromium PATH]');
-    process.exit(2);
-}
-
-const args = process.argv.slice(2);
-const options = { screenshot: '', fullPage: '', layoutShots: '', selfContained: false,
-                  chromium: process.env.CHROMIUM || '/usr/bin/chromium' };
-let report = '';
-for (let i = 0; i < args.length; i++) {
-    const a = args[i];
-    if (a === '--screenshot') options.screenshot = args[++i] ?? usage('--screenshot needs a file');
-    else if (a === '--full-page') options.fullPage = args[++i] ?? usage('--full-page needs a file');
-    else if (a === '--chromium') options.chromium = args[++i] ?? usage('--chromium needs a path');
-    else if (a === '--layout-shots') options.layoutShots = args[++i] ?? usage('--layout-shots needs a folder');
-    else if (a === '--self-contained') options.selfContained = true;
-    else if (a.startsWith('--')) usage(`unknown option ${a}`);
-    else if (!report) report = a;
-    else usage('one report at a time');
-}
-if (!report) usage('no report given');
-if (!existsSync(report)) usage(`cannot read '${report}'`);
-if (!existsSync(options.chromium)) usage(`no browser at '${options.chromium}'`);
+const { report, options } = parseCheckArgs(
+    'report-check',
+    'node report-check.mjs REPORT.html [--screenshot FILE.png] [--full-page FILE.png] ' +
+        '[--layout-shots DIR] [--self-contained] [--chromium PATH]',
+    { '--screenshot': 'screenshot', '--full-page': 'fullPage', '--layout-shots': 'layoutShots' },
+    { '--self-contained': 'selfContained' });
 
 const result = {
     report: path.resolve(report),
@@ -63,34 +43,13 @@ const result = {
     failures: [],
 };
 
-let browser;
-try {
-    browser = await chromium.launch({
-        executablePath: options.chromium,
-        args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-               '--no-first-run', '--disable-component-update', '--disable-sync'],
-    });
-} catch (e) {
-    console.error(`report-check: cannot start ${options.chromium}: ${e.message}`);
-    process.exit(2);
-}
+const browser = await launchChromium('report-check', options.chromium, ['--disable-gpu']);
 
 try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     const page = await context.newPage();
-    page.on('console', (msg) => {
-        const text = `${msg.text()} (${msg.location().url || 'page'}:${msg.location().lineNumber})`;
-        if (msg.type() === 'error') result.consoleErrors.push(text);
-        else if (msg.type() === 'warning') result.consoleWarnings.push(text);
-    });
-    page.on('pageerror', (e) => result.pageErrors.push(String(e && e.stack || e)));
     // The report must load nothing from the network.
-    await page.route('**/*', (route) => {
-        const url = route.request().url();
-        if (url.startsWith('file:') || url.startsWith('data:')) return route.continue();
-        result.blockedRequests.push(url);
-        return route.abort();
-    });
+    await watchPage(page, result);
 
     await page.goto(pathToFileURL(path.resolve(report)).href, { waitUntil: 'load' });
     // Images decode asynchronously; wait until each has finished, loaded or not.
@@ -227,28 +186,7 @@ try {
 
     // Is the screenshot blank? Decode it in a blank page and count pixels that differ
     // from the most common colour, and the colours in use (quantised to 4 bits each).
-    const probe = await context.newPage();
-    result.screenshot = await probe.evaluate(async (dataUrl) => {
-        const img = new Image();
-        img.src = dataUrl;
-        await img.decode();
-        const canvas = document.createElement('canvas');
-        canvas.width = img.naturalWidth;
-        canvas.height = img.naturalHeight;
-        const g = canvas.getContext('2d');
-        g.drawImage(img, 0, 0);
-        const px = g.getImageData(0, 0, canvas.width, canvas.height).data;
-        const counts = new Map();
-        for (let i = 0; i < px.length; i += 4) {
-            const key = (px[i] >> 4) << 8 | (px[i + 1] >> 4) << 4 | (px[i + 2] >> 4);
-            counts.set(key, (counts.get(key) || 0) + 1);
-        }
-        const total = px.length / 4;
-        const background = Math.max(...counts.values());
-        return { width: canvas.width, height: canvas.height, colours: counts.size,
-                 foregroundFraction: (total - background) / total };
-    }, 'data:image/png;base64,' + shot.toString('base64'));
-    await probe.close();
+    result.screenshot = await pixelStats(context, shot);
     if (options.screenshot) result.screenshot.path = path.resolve(options.screenshot);
 } catch (e) {
     result.failures.push(`the check itself failed: ${e.message}`);
