@@ -132,20 +132,37 @@ Study CommandStudy(const InputOptions &o, const std::string &command, base::Diag
     return p;
 }
 
+// "1 rule", "3 rules".
+std::string Count(size_t n, const char *what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
 [[nodiscard]] int Check(const std::string &file, bool syntaxOnly, const std::string &style,
-                        const std::string &workspace) {
+                        const std::string &workspace, bool quiet) {
     base::DiagnosticSink sink;
     eval::CompileOptions options;
     options.syntaxOnly = syntaxOnly;
     options.style = style;
     options.workspace = workspace;
-    eval::LoadProgram(file, sink, options);
+    std::optional<eval::Program> p = eval::LoadProgram(file, sink, options);
     PrintDiagnostics(sink);
-    if (sink.HasErrors()) {
+    if (sink.HasErrors() || (!p && !syntaxOnly)) {
         std::cerr << file << ": " << sink.ErrorCount() << " error(s), " << sink.WarningCount()
                   << " warning(s)\n";
         return kExitData;
     }
+    if (quiet) return 0;
+    // One line saying what was checked, so success is visible.
+    std::cout << file << ": " << (syntaxOnly ? "syntax ok" : "ok");
+    if (p && !syntaxOnly) {
+        size_t consts = 0;
+        for (const eval::CAttr &a : p->attrs) consts += a.isConst;
+        std::cout << ": " << Count(p->rules.size(), "rule") << ", "
+                  << Count(p->attrs.size() - consts, "attr") << ", " << Count(consts, "const")
+                  << ", " << Count(p->sites.size(), "choice site") << ", "
+                  << Count(p->importedFiles.size(), "imported file");
+    }
+    std::cout << (sink.WarningCount() ? ", " + Count(sink.WarningCount(), "warning") : "") << "\n";
     return 0;
 }
 
@@ -606,7 +623,7 @@ struct RenderArgs {
 
 struct FileArgs {
     std::string file, style, workspace;
-    bool syntaxOnly = false, inPlace = false, check = false;
+    bool syntaxOnly = false, inPlace = false, check = false, quiet = false;
 };
 
 // --seed: a whole number from 0 to 2^64 - 1, read exactly (CLI11 alone
@@ -629,6 +646,7 @@ CLI::App *AddCheckCommand(CLI::App &app, FileArgs &a) {
     check->add_flag("--syntax", a.syntaxOnly, "check syntax only (operations need not be known)");
     check->add_option("--style", a.style, "the style to check (default: Default)");
     check->add_option("--workspace", a.workspace, "CityEngine workspace: /Project/… imports");
+    check->add_flag("-q,--quiet", a.quiet, "print nothing on success");
     return check;
 }
 
@@ -732,6 +750,7 @@ struct StudyArgs {
     std::string file, shard;
     std::vector<std::string> mergeDirs;
     RunOptions run;
+    bool checkQuiet = false;
     CLI::App *runCommand = nullptr, *checkCommand = nullptr, *mergeCommand = nullptr;
 };
 
@@ -767,6 +786,7 @@ void AddStudyCommands(CLI::App &app, StudyArgs &a) {
     AddRunOutputOptions(*a.mergeCommand, ro);
     a.checkCommand = study->add_subcommand("check", "check a study file and what it names");
     a.checkCommand->add_option("STUDY", a.file, "study file (.toml)")->required();
+    a.checkCommand->add_flag("-q,--quiet", a.checkQuiet, "print nothing on success");
 }
 
 }  // namespace
@@ -795,7 +815,8 @@ int RunCli(int argc, char **argv) {
         return code == 0 ? 0 : kExitUsage;
     }
     if (*check)
-        return Check(checkArgs.file, checkArgs.syntaxOnly, checkArgs.style, checkArgs.workspace);
+        return Check(checkArgs.file, checkArgs.syntaxOnly, checkArgs.style, checkArgs.workspace,
+                     checkArgs.quiet);
     if (*fmt) return Format(fmtArgs.file, fmtArgs.inPlace, fmtArgs.check);
     if (*derive) return Derive(deriveArgs);
     if (*sample) return Sample(sampleArgs, CommandLine(argc, argv));
@@ -816,7 +837,7 @@ int RunCli(int argc, char **argv) {
         study.run.command = CommandLine(argc, argv);
         return MergeShards(study.mergeDirs, study.run);
     }
-    if (*study.checkCommand) return CheckStudy(study.file);
+    if (*study.checkCommand) return CheckStudy(study.file, study.checkQuiet);
     if (*render) return Render(renderArgs);
     return kExitUsage;
 }

@@ -278,14 +278,27 @@ int RenderHypotheses(const Prepared &p, const std::string &dir, bool quiet) {
     return 0;
 }
 
-int CheckStudy(const std::string &studyPath) {
+int CheckStudy(const std::string &studyPath, bool quiet) {
     base::DiagnosticSink sink;
     std::optional<Prepared> p = Prepare(studyPath, -1, sink);
     if (p && !p->study.compare.empty()) {
         static_cast<void>(Prepare(p->study.compare, -1, sink));  // only its diagnostics matter
     }
     for (const base::Diagnostic &d : sink.Sorted()) std::cerr << d.ToString() << '\n';
-    return p && !sink.HasErrors() ? 0 : kExitData;
+    if (!p || sink.HasErrors()) return kExitData;
+    if (!quiet) {
+        // One line saying what was checked, so success is visible.
+        const Study &s = p->study;
+        std::cout << studyPath << ": ok: '" << s.name << "', rules "
+                  << std::filesystem::path(s.rules).lexically_normal().string() << ", n = " << s.n
+                  << ", seed " << s.seed
+                  << (s.compare.empty() ? "" : ", compared with " + s.compare)
+                  << (sink.WarningCount()
+                          ? ", " + std::to_string(sink.WarningCount()) + " warning(s)"
+                          : "")
+                  << "\n";
+    }
+    return 0;
 }
 
 namespace {

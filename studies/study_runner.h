@@ -58,6 +58,6 @@ struct Prepared;
 
 // Checks a study file and everything it names without running it; prints
 // the diagnostics and returns the process exit code.
-[[nodiscard]] int CheckStudy(const std::string &studyPath);
+[[nodiscard]] int CheckStudy(const std::string &studyPath, bool quiet = false);
 
 }  // namespace coniectura::studies

@@ -28,6 +28,34 @@ TEST_F(Cli, CheckIsCleanOnTheShippedListings) {
     }
 }
 
+TEST_F(Cli, CheckAndStudyCheckSayWhatTheyCheckedOnSuccess) {
+    std::string f = Write("small.cga",
+                          "import lib : \"lib.cga\"\n"
+                          "attr a = 50%: 1 else: 2\n"
+                          "const c = 3\n"
+                          "Lot --> lib.R\n");
+    Write("lib.cga", "R --> 30%: X. else: Y.\n");
+    Result r = Coniectura("check " + f);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(
+        r.output.find(f + ": ok: 2 rules, 1 attr, 1 const, 2 choice sites, 1 imported file\n"),
+        std::string::npos)
+        << r.output;
+    r = Coniectura("check --syntax " + f);
+    EXPECT_EQ(r.output, f + ": syntax ok\n");
+    r = Coniectura("check --quiet " + f);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.output, "");
+    std::string study = Write("s.toml",
+                              "[study]\nname = \"small\"\nrules = \"small.cga\"\nn = 7\nseed = 3\n"
+                              "[shapes]\nmass = \"10x10x10\"\n");
+    r = Coniectura("study check " + study);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output, study + ": ok: 'small', rules " + Path("small.cga") + ", n = 7, seed 3\n");
+    r = Coniectura("study check -q " + study);
+    EXPECT_EQ(r.output, "");
+}
+
 TEST_F(Cli, CheckReportsEveryErrorWithItsLocation) {
     std::string f = Write("bad.cga",
                           "attr a = 120%: 1 else: 2\n"
