@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "core/base/text.h"
 #include "reports/html.h"
 #include "reports/report_internal.h"
 
@@ -28,9 +29,7 @@ std::string Percent(double x) {
     return buf;
 }
 
-std::string Plural(size_t n, const std::string &one, const std::string &many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
+using base::Plural;
 
 // "a, b and c", with at most `max` names and "k more" after them.
 std::string List(const std::vector<std::string> &names, size_t max = 5) {

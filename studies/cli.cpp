@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/base/file_util.h"
+#include "core/base/text.h"
 #include "core/eval/compile.h"
 #include "core/eval/interpreter.h"
 #include "core/export/gltf.h"
@@ -132,11 +133,6 @@ Study CommandStudy(const InputOptions &o, const std::string &command, base::Diag
     return p;
 }
 
-// "1 rule", "3 rules".
-std::string Count(size_t n, const char *what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-}
-
 [[nodiscard]] int Check(const std::string &file, bool syntaxOnly, const std::string &style,
                         const std::string &workspace, bool quiet) {
     base::DiagnosticSink sink;
@@ -157,12 +153,16 @@ std::string Count(size_t n, const char *what) {
     if (p && !syntaxOnly) {
         size_t consts = 0;
         for (const eval::CAttr &a : p->attrs) consts += a.isConst;
-        std::cout << ": " << Count(p->rules.size(), "rule") << ", "
-                  << Count(p->attrs.size() - consts, "attr") << ", " << Count(consts, "const")
-                  << ", " << Count(p->sites.size(), "choice site") << ", "
-                  << Count(p->importedFiles.size(), "imported file");
+        std::cout << ": " << base::Plural(p->rules.size(), "rule", "rules") << ", "
+                  << base::Plural(p->attrs.size() - consts, "attr", "attrs") << ", "
+                  << base::Plural(consts, "const", "consts") << ", "
+                  << base::Plural(p->sites.size(), "choice site", "choice sites") << ", "
+                  << base::Plural(p->importedFiles.size(), "imported file", "imported files");
     }
-    std::cout << (sink.WarningCount() ? ", " + Count(sink.WarningCount(), "warning") : "") << "\n";
+    std::cout << (sink.WarningCount()
+                      ? ", " + base::Plural(sink.WarningCount(), "warning", "warnings")
+                      : "")
+              << "\n";
     return 0;
 }
 

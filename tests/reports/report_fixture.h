@@ -20,6 +20,7 @@
 #include "sampler/csv.h"
 #include "sampler/sampler.h"
 #include "sampler/tables.h"
+#include "tests/sampler/programs.h"
 
 namespace coniectura::reports::testing {
 
@@ -70,13 +71,7 @@ inline eval::Program CompileRules(const std::string &source, const std::string &
     return std::move(*p);
 }
 
-inline eval::InitialShape Mass(double w, double d, double h) {
-    eval::InitialShape s;
-    s.name = "Mass";
-    s.scope.size = glm::dvec3(w, h, d);
-    s.geometry = geom::Geometry::MakeBox();
-    return s;
-}
+using sampler::testing::Mass;
 
 // Samples `program` and writes every table of a sample output folder into
 // `dir`, as `coniectura sample` does. `require` is evidence text or "".

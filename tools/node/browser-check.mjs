@@ -16,7 +16,7 @@
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { launchChromium, parseCheckArgs, pixelStats, watchPage } from './check-common.mjs';
+import { launchChromium, pageFailures, parseCheckArgs, pixelStats, watchPage } from './check-common.mjs';
 
 const { report, options } = parseCheckArgs(
     'browser-check', 'node browser-check.mjs REPORT.html [--screenshot FILE.png] [--chromium PATH]',
@@ -102,9 +102,7 @@ try {
 }
 
 const fail = (cond, message) => { if (cond) result.failures.push(message); };
-fail(result.consoleErrors.length > 0, 'console errors');
-fail(result.pageErrors.length > 0, 'uncaught script errors');
-fail(result.blockedRequests.length > 0, 'requests outside file: and data:');
+result.failures.push(...pageFailures(result));
 fail(!(result.canvas.foregroundFraction > 0.02 && result.canvas.colours >= 8), 'the canvas is blank');
 fail(!(result.next.after !== result.next.before && result.next.differingFraction > 0.005),
      '"next" did not change the hypothesis and its picture');

@@ -111,3 +111,13 @@ export async function pixelStats(context, png, other) {
     await probe.close();
     return stats;
 }
+
+// The failures every check records from watchPage: console errors, uncaught
+// script errors and requests outside file: and data:.
+export function pageFailures(result) {
+    const out = [];
+    if (result.consoleErrors.length > 0) out.push('console errors');
+    if (result.pageErrors.length > 0) out.push('uncaught script errors');
+    if (result.blockedRequests.length > 0) out.push('requests outside file: and data:');
+    return out;
+}

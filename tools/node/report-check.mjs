@@ -20,7 +20,7 @@
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { launchChromium, parseCheckArgs, pixelStats, watchPage } from './check-common.mjs';
+import { launchChromium, pageFailures, parseCheckArgs, pixelStats, watchPage } from './check-common.mjs';
 
 const { report, options } = parseCheckArgs(
     'report-check',
@@ -195,9 +195,7 @@ try {
 }
 
 const fail = (cond, message) => { if (cond) result.failures.push(message); };
-fail(result.consoleErrors.length > 0, 'console errors');
-fail(result.pageErrors.length > 0, 'uncaught script errors');
-fail(result.blockedRequests.length > 0, 'requests outside file: and data:');
+result.failures.push(...pageFailures(result));
 fail(!result.contactSheet.present, 'no contact sheet <img>');
 fail(result.contactSheet.present && !result.contactSheet.loaded, 'the contact sheet did not load');
 fail(result.images.loaded !== result.images.total, 'an image did not load');
